@@ -15,6 +15,9 @@ constexpr std::size_t kAny = std::numeric_limits<std::size_t>::max();
 
 OptionDecl json_option() { return {"json", "", "", "print JSON"}; }
 OptionDecl csv_option() { return {"csv", "", "", "print CSV"}; }
+OptionDecl strict_option() {
+  return {"strict", "", "", "refuse a mesh that needs repair (non-manifold, degenerate or duplicate faces, polygons)"};
+}
 
 OptionDecl out(const std::string& what) { return {"out", "-o", what, "where to write"}; }
 
@@ -173,13 +176,18 @@ const std::vector<VerbDecl>& verbs() {
        0,
        {json_option()}},
       {"help", "PLUGIN", "what a plugin does, its citation and its parameters", 1, 1, {json_option()}},
-      {"info", "MESH", "counts, bounding box, manifoldness, boundaries, components", 1, 1, {json_option()}},
+      {"info",
+       "MESH",
+       "counts, bounding box, manifoldness, boundaries, components",
+       1,
+       1,
+       {json_option(), strict_option()}},
       {"filter",
        "PLUGIN IN",
        "apply a filter and save the result (atomically)",
        2,
        2,
-       {out("OUT")},
+       {out("OUT"), strict_option()},
        PluginArgument::Filter},
       {"metric",
        "PLUGIN REF DIST",
@@ -192,14 +200,18 @@ const std::vector<VerbDecl>& verbs() {
         {"map", "", "OUT.ply", "save the result's per-vertex maps as PLY vertex properties (with colours)"},
         {"map-name", "", "NAME", "the map written as `quality` and coloured (default: the first)"},
         {"colormap", "", "NAME", "colours of the saved map: viridis, coolwarm, mepp (default: viridis)"},
-        {"range", "", "LO:HI", "values mapped onto the colour map's ends (default: the map's min and max)"}},
+        {"range", "", "LO:HI", "values mapped onto the colour map's ends (default: the map's min and max)"},
+        strict_option()},
        PluginArgument::Metric},
       {"compare",
        "REF DIST",
        "every applicable metric with its defaults, in one table",
        2,
        2,
-       {json_option(), csv_option(), {"with-maps", "", "", "put the per-vertex maps' values into the JSON"}}},
+       {json_option(),
+        csv_option(),
+        {"with-maps", "", "", "put the per-vertex maps' values into the JSON"},
+        strict_option()}},
       {"sweep",
        "SPEC.json",
        "models x distortions x metrics (or scored pairs), cached on content and resumable",
@@ -244,7 +256,8 @@ const std::vector<VerbDecl>& verbs() {
        2,
        {{"subdivide", "", "N", "subdivide the reference N times (Loop) first"},
         {"metrics", "", "ID,...", "only these metrics"},
-        {"repeat", "", "R", "best of R runs"}}},
+        {"repeat", "", "R", "best of R runs"},
+        strict_option()}},
   };
   return all;
 }

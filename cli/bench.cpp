@@ -60,11 +60,11 @@ int run_bench(PluginRegistry& registry, const Arguments& args) {
   const int subdivisions = whole_number(args, "subdivide", 0);
   const int repeat = std::max(1, whole_number(args, "repeat", 1));
 
-  Mesh reference = meshqa::read_mesh(args.positionals[0]);
+  Mesh reference = load_mesh(args, args.positionals[0]);
   if (subdivisions > 0)
     reference = apply_filter(registry, "subdivide", reference, {{"iterations", std::to_string(subdivisions)}});
   Mesh distorted = args.positionals.size() == 2 && subdivisions == 0
-                       ? meshqa::read_mesh(args.positionals[1])
+                       ? load_mesh(args, args.positionals[1])
                        : apply_filter(registry, "laplacian", reference, {{"factor", "0.3"}, {"iterations", "10"}});
   std::printf("pair: %zu vs %zu vertices%s\n", static_cast<std::size_t>(reference.number_of_vertices()),
               static_cast<std::size_t>(distorted.number_of_vertices()),

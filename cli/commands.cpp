@@ -246,10 +246,32 @@ int run_help(PluginRegistry& registry, const Arguments& args) {
   return 0;
 }
 
+namespace {
+
+ordered_json repairs_json(const LoadReport& report) {
+  ordered_json out = ordered_json::object();
+  for (const Repair& r : report.repairs) out[r.kind] = r.count;
+  if (report.point_set) out["point_set"] = true;
+  return out;
+}
+
+}  // namespace
+
+Mesh load_mesh(const Arguments& args, const std::string& file, ReadOptions options, LoadReport* report) {
+  LoadReport local;
+  options.strict = args.flag("strict");
+  options.report = report ? report : &local;
+  Mesh mesh = read_mesh(file, options);
+  if (!options.report->summary().empty())
+    std::fprintf(stderr, "meshqa: warning: %s: %s\n", file.c_str(), options.report->summary().c_str());
+  return mesh;
+}
+
 int run_info(const Arguments& args) {
   ReadOptions options;
   options.require_triangles = false;
-  const Mesh mesh = read_mesh(args.positionals[0], options);
+  LoadReport report;
+  const Mesh mesh = load_mesh(args, args.positionals[0], options, &report);
   const MeshInfo i = inspect(mesh);
   if (args.flag("json")) {
     ordered_json out{{"file", args.positionals[0]},
@@ -268,7 +290,8 @@ int run_info(const Arguments& args) {
                      {"boundary_edges", i.boundary_edges},
                      {"components", i.components},
                      {"isolated_vertices", i.isolated_vertices},
-                     {"degenerate_faces", i.degenerate_faces}};
+                     {"degenerate_faces", i.degenerate_faces},
+                     {"repairs", repairs_json(report)}};
     print(out.dump(2) + "\n");
     return 0;
   }
@@ -278,7 +301,9 @@ int run_info(const Arguments& args) {
   };
   print(format_table({{"file", args.positionals[0]},
                       {"vertices", n(i.vertices)},
-                      {"faces", n(i.faces) + (i.triangles_only ? " (triangles)" : " (not all triangles)")},
+                      {"faces", n(i.faces) + (i.faces == 0       ? " (a point set)"
+                                              : i.triangles_only ? " (triangles)"
+                                                                 : " (not all triangles)")},
                       {"edges", n(i.edges)},
                       {"bbox min", xyz(i.bbox_min)},
                       {"bbox max", xyz(i.bbox_max)},
@@ -288,7 +313,8 @@ int run_info(const Arguments& args) {
                       {"boundary loops", n(i.boundary_loops) + " (" + n(i.boundary_edges) + " edges)"},
                       {"components", n(i.components)},
                       {"isolated vertices", n(i.isolated_vertices)},
-                      {"degenerate faces", n(i.degenerate_faces)}}));
+                      {"degenerate faces", n(i.degenerate_faces)},
+                      {"on load", report.summary().empty() ? "read as it is" : report.summary()}}));
   return 0;
 }
 
@@ -297,11 +323,11 @@ int run_filter(PluginRegistry& registry, const Arguments& args) {
   if (!output) throw UsageError("meshqa filter: no output file: give -o OUT (see meshqa filter --help)");
   auto filter = filter_or_throw(registry, args.positionals[0]);
   format_for_writing(*output);  // refuse an unknown extension before the work, not after
-  const Mesh input = read_mesh(args.positionals[1]);
+  const Mesh input = load_mesh(args, args.positionals[1]);
   ParamValues params = resolve_parameters(filter->parameters(), &input, args.parameters);
   Job job(args);
   Progress stage(job.progress(), filter->info().name);
-  Mesh result = run_filter(*filter, input, params, stage);
+  Mesh result = run_filter(*filter, input, params, stage, args.positionals[1]);
   job.done();
   meshqa::write_mesh(result, std::filesystem::path(*output));
   return 0;
@@ -312,23 +338,33 @@ namespace {
 struct MeshPair {
   Mesh reference;
   Mesh distorted;
+  LoadReport repairs[2];
 };
 
 // Both files load at once: on a 26k-vertex pair reading and checking them is a
 // fifth of an MSDM2 run. The reference's error, if any, is the one reported.
 MeshPair read_pair(const Arguments& args, std::size_t first) {
   std::optional<Mesh> meshes[2];
+  LoadReport reports[2];
   std::exception_ptr errors[2];
+  ReadOptions options;
+  options.strict = args.flag("strict");
   tbb::parallel_for(0, 2, [&](int i) {
     try {
-      meshes[i].emplace(read_mesh(args.positionals[first + static_cast<std::size_t>(i)]));
+      ReadOptions mine = options;
+      mine.report = &reports[i];
+      meshes[i].emplace(read_mesh(args.positionals[first + static_cast<std::size_t>(i)], mine));
     } catch (...) {
       errors[i] = std::current_exception();
     }
   });
   for (const std::exception_ptr& error : errors)
     if (error) std::rethrow_exception(error);
-  return {std::move(*meshes[0]), std::move(*meshes[1])};
+  for (std::size_t i = 0; i < 2; ++i)  // after both loaded, so that the warnings come in order
+    if (!reports[i].summary().empty())
+      std::fprintf(stderr, "meshqa: warning: %s: %s\n", args.positionals[first + i].c_str(),
+                   reports[i].summary().c_str());
+  return {std::move(*meshes[0]), std::move(*meshes[1]), {std::move(reports[0]), std::move(reports[1])}};
 }
 
 std::string describe_scalars(const MetricResult& r) {
@@ -348,13 +384,19 @@ int run_metric(PluginRegistry& registry, const Arguments& args) {
   ParamValues params = resolve_parameters(metric->parameters(), &meshes.reference, args.parameters);
   Job job(args);
   Progress stage(job.progress(), metric->info().name);
-  MetricResult result = run_metric(*metric, meshes.reference, meshes.distorted, params, stage);
+  MetricResult result = run_metric(*metric, meshes.reference, meshes.distorted, params, stage,
+                                   {args.positionals[1], args.positionals[2]});
   job.done();
   if (map_output) {
     for (const std::string& line : save_maps(result, meshes.reference, meshes.distorted, *map_output))
       if (!args.quiet()) std::fprintf(stderr, "meshqa: %s\n", line.c_str());
   }
-  if (args.flag("json"))
+  const bool repaired = !meshes.repairs[0].summary().empty() || !meshes.repairs[1].summary().empty();
+  if (args.flag("json") && repaired) {
+    ordered_json out = ordered_json::parse(to_json(result, args.flag("with-maps")));
+    out["repairs"] = {{"reference", repairs_json(meshes.repairs[0])}, {"distorted", repairs_json(meshes.repairs[1])}};
+    print(out.dump(2) + "\n");
+  } else if (args.flag("json"))
     print(to_json(result, args.flag("with-maps")) + "\n");
   else if (args.flag("csv"))
     print(to_csv(result));
@@ -376,7 +418,8 @@ int run_compare(PluginRegistry& registry, const Arguments& args) {
   const MeshPair meshes = read_pair(args, 0);
   Job job(args);
   const std::vector<MetricRequest> requests = every_metric(registry);
-  const std::vector<Evaluation> evaluations = evaluate(meshes.reference, meshes.distorted, requests, job.progress());
+  const std::vector<Evaluation> evaluations = evaluate(meshes.reference, meshes.distorted, requests, job.progress(), {},
+                                                       {args.positionals[0], args.positionals[1]});
   job.done();
   if (job.progress().cancel_requested()) throw Cancelled();
   std::vector<std::vector<std::string>> rows = {{"metric", "value", "unit", "direction", "time (s)", "status"}};

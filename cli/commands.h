@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "arguments.h"
+#include "meshqa/io.h"
 
 namespace meshqa {
 class PluginRegistry;
@@ -17,6 +18,10 @@ namespace meshqa::cli {
 // a failure, 2 for a usage error (UsageError), 130 when interrupted. Errors are
 // thrown as meshqa::Error and reported by main.
 int run_verb(const VerbDecl& verb, const std::vector<std::string>& words);
+
+// Reads a mesh as the verb's options say (--strict) and warns on stderr about what
+// loading repaired; the report, when asked for, gets the details.
+Mesh load_mesh(const Arguments& args, const std::string& file, ReadOptions options = {}, LoadReport* report = nullptr);
 
 // The verbs, each given its parsed command line (and the registry, when it needs
 // plugins).

@@ -15,6 +15,7 @@ add_library(meshqa_core SHARED
   src/io_obj.cpp
   src/io_ply.cpp
   src/io_stl.cpp
+  src/io_repair.cpp
   src/io_soup.cpp
   src/io_write.cpp
   src/mesh_check.cpp

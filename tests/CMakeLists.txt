@@ -51,6 +51,11 @@ add_test(NAME cli_end_to_end
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh" "$<TARGET_FILE:meshqa>" "${MESHQA_TEST_DATA_DIR}")
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
 
+# Files as exporters write them: repaired and reported on load, or refused.
+add_test(NAME cli_real_world_files
+  COMMAND Python3::Interpreter -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_real_world.py")
+set_tests_properties(cli_real_world_files PROPERTIES TIMEOUT 300 ENVIRONMENT "MESHQA_CLI=$<TARGET_FILE:meshqa>")
+
 # The MSDM2 benchmark script, once per timing: it fails when a value leaves MEPP2's by
 # more than 2e-4 (the times it prints are not checked).
 add_test(NAME bench_msdm2_script

@@ -70,6 +70,51 @@ TEST_F(EvaluationTest, EveryStateWithItsReason) {
   for (std::size_t i = 1; i < e.size(); ++i) EXPECT_FALSE(e[i].result) << i;  // a failure is never a number
 }
 
+// The same surface with its vertices listed in reverse order (and faces renumbered).
+Mesh reversed_copy(const Mesh& mesh) {
+  Mesh out;
+  const std::size_t n = mesh.number_of_vertices();
+  for (std::size_t i = 0; i < n; ++i) out.add_vertex(mesh.point(Vertex(static_cast<Mesh::size_type>(n - 1 - i))));
+  for (const Face f : mesh.faces()) {
+    std::vector<Vertex> corners;
+    for (const Vertex v : mesh.vertices_around_face(mesh.halfedge(f)))
+      corners.push_back(Vertex(static_cast<Mesh::size_type>(n - 1 - v)));
+    out.add_face(corners);
+  }
+  return out;
+}
+
+Mesh points_of(const Mesh& mesh) {
+  Mesh out;
+  for (const Vertex v : mesh.vertices()) out.add_vertex(mesh.point(v));
+  return out;
+}
+
+TEST_F(EvaluationTest, CorrespondenceIsCheckedBeyondTheCountAndMessagesNameTheFiles) {
+  const auto per_vertex = fake("per-vertex", [](double v, Progress&) { return v; }, {Requirement::SameVertexCount});
+  const auto surface = fake("surface", [](double v, Progress&) { return v; }, {Requirement::TriangleMesh});
+  const Mesh permuted = reversed_copy(a);
+  ASSERT_EQ(permuted.number_of_vertices(), a.number_of_vertices());
+  Progress progress;
+  const PairLabels labels{"ref.off", "copy.off"};
+  auto e = evaluate(a, permuted, {{per_vertex, {}}}, progress, {}, labels);
+  EXPECT_EQ(e[0].status, EvaluationStatus::NotApplicable);
+  EXPECT_EQ(e[0].reason,
+            "needs vertex j of one mesh to be vertex j of the other, but the faces of the reference mesh (ref.off) and "
+            "the distorted mesh (copy.off) differ (a remeshed or reordered copy)");
+  e = evaluate(a, b, {{per_vertex, {}}}, progress, {}, labels);
+  EXPECT_NE(e[0].reason.find("the reference mesh (ref.off) has 9 vertices and the distorted mesh (copy.off) 16"),
+            std::string::npos)
+      << e[0].reason;
+
+  // A point set pairs by vertex order only, and cannot stand in for a surface.
+  const Mesh cloud = points_of(a);
+  e = evaluate(a, cloud, {{per_vertex, {}}, {surface, {}}}, progress, {}, labels);
+  EXPECT_EQ(e[0].status, EvaluationStatus::Done);
+  EXPECT_EQ(e[1].status, EvaluationStatus::NotApplicable);
+  EXPECT_EQ(e[1].reason, "the distorted mesh (copy.off) is a point set (no faces), and surface needs a surface");
+}
+
 TEST_F(EvaluationTest, ACancelStopsTheRunningMetricAndTheRest) {
   Progress progress;
   const std::vector<MetricRequest> requests = {

@@ -13,6 +13,7 @@
 #include <functional>
 #include <iterator>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -394,7 +395,11 @@ TEST_F(MeshIo, MeshFromSoupChecksTopology) {
   soup.coords = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
   soup.face_offsets = {0, 3, 6, 9};
   soup.indices = {0, 1, 2, 1, 0, 3, 0, 1, 4};
-  expect_error([&] { mesh_from_soup(soup, "soup.off"); }, "soup.off", "face 2 makes a non-manifold edge or vertex");
+  ReadOptions strict;
+  strict.strict = true;
+  expect_error([&] { mesh_from_soup(soup, "soup.off", strict); }, "soup.off",
+               "face 2 makes a non-manifold edge or vertex");
+  EXPECT_EQ(mesh_from_soup(soup, "soup.off").number_of_faces(), 3u);
   soup.face_offsets = {0, 3, 6};
   soup.indices.resize(6);
   EXPECT_EQ(mesh_from_soup(soup, "soup.off").number_of_faces(), 2u);
@@ -528,14 +533,46 @@ TEST_F(MeshIo, NonFiniteCoordinates) {
 }
 
 TEST_F(MeshIo, FaceWithTooFewVertices) {
-  expect_read_error(write("two.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n"),
-                    "face 0 has only 2 vertices (a face needs at least 3)");
-  expect_read_error(write("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf\n"), "face 1 has only 0 vertices");
+  ReadOptions strict;
+  strict.strict = true;
+  const fs::path two = write("two.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n");
+  expect_read_error(two, "face 0 has only 2 vertices (a face needs at least 3)", strict);
+  expect_read_error(two, "no faces left after dropping the degenerate ones");
+  const fs::path none = write("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf\n");
+  expect_read_error(none, "face 1 has only 0 vertices", strict);
+  LoadReport report;
+  ReadOptions repair;
+  repair.report = &report;
+  EXPECT_EQ(read_mesh(none, repair).number_of_faces(), 1u);
+  EXPECT_EQ(report.count("dropped_degenerate_faces"), 1u);
+}
+
+ReadOptions strict() {
+  ReadOptions options;
+  options.strict = true;
+  return options;
+}
+
+// Reads with the default options (repair on) and returns what was repaired.
+LoadReport repaired(const fs::path& file, Mesh& mesh, ReadOptions options = {}) {
+  LoadReport report;
+  options.report = &report;
+  mesh = read_mesh(file, options);
+  return report;
 }
 
 TEST_F(MeshIo, RepeatedVertexInFace) {
-  expect_read_error(write("rep.off", off_triangle("3 0 1 1\n")), "face 1 repeats vertex 1 (degenerate face)");
-  ReadOptions polygons;
+  const fs::path file = write("rep.off", off_triangle("3 0 1 1\n"));
+  expect_read_error(file, "face 1 repeats vertex 1 (degenerate face)", strict());
+  Mesh mesh;
+  const LoadReport report = repaired(file, mesh);
+  EXPECT_EQ(report.count("dropped_degenerate_faces"), 1u);
+  EXPECT_EQ(report.summary(),
+            "removed repeated corners from 1 face; dropped 1 degenerate face (fewer than 3 distinct corners)");
+  EXPECT_EQ(mesh.number_of_faces(), 1u);
+  EXPECT_EQ(mesh.number_of_vertices(), 3u);
+
+  ReadOptions polygons = strict();
   polygons.require_triangles = false;
   expect_read_error(write(
                         "big.off", "OFF\n10 1 0\n" + std::string(10 * 6, ' ') + "\n" +
@@ -548,9 +585,31 @@ TEST_F(MeshIo, RepeatedVertexInFace) {
                     "face 0 repeats vertex 3 (degenerate face)", polygons);
 }
 
+TEST_F(MeshIo, PolygonThroughOneVertexTwiceIsSplit) {
+  // A pentagon-like loop 0 1 2 0 3 4: two triangles pinched at vertex 0.
+  const fs::path file = write("pinch.off", "OFF\n5 1 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n6 0 1 2 0 3 4\n");
+  Mesh mesh;
+  ReadOptions polygons;
+  polygons.require_triangles = false;
+  const LoadReport report = repaired(file, mesh, polygons);
+  EXPECT_EQ(report.count("split_faces"), 1u);
+  EXPECT_EQ(mesh.number_of_faces(), 2u);
+  EXPECT_EQ(inspect(mesh).non_manifold_vertices, 0u);
+  // The two triangles meet only at vertex 0, which is duplicated after the file's.
+  EXPECT_EQ(report.count("duplicated_vertices"), 1u);
+  ASSERT_EQ(mesh.number_of_vertices(), 6u);
+  EXPECT_EQ(mesh.point(Vertex(5)), Point(0, 0, 0));
+}
+
 TEST_F(MeshIo, QuadWhenTrianglesRequired) {
   const fs::path file = write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
-  expect_read_error(file, "face 0 has 4 vertices; only triangle meshes are supported");
+  expect_read_error(file, "face 0 has 4 vertices; only triangle meshes are supported", strict());
+  Mesh triangles;
+  const LoadReport report = repaired(file, triangles);
+  EXPECT_EQ(report.summary(), "triangulated 1 polygon");
+  EXPECT_EQ(triangles.number_of_faces(), 2u);
+  EXPECT_EQ(triangles.number_of_vertices(), 4u);
+  EXPECT_TRUE(is_triangle_mesh(triangles));
   ReadOptions polygons;
   polygons.require_triangles = false;
   const Mesh mesh = read_mesh(file, polygons);
@@ -560,14 +619,31 @@ TEST_F(MeshIo, QuadWhenTrianglesRequired) {
 
 TEST_F(MeshIo, NonManifoldEdge) {
   const fs::path file = write("nm.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
-  expect_read_error(file, "face 2 makes a non-manifold edge or vertex");
-  expect_read_error(file, "edge 0-1 would get a third face");
+  expect_read_error(file, "face 2 makes a non-manifold edge or vertex", strict());
+  expect_read_error(file, "edge 0-1 would get a third face", strict());
   EXPECT_EQ(read_polygon_soup(file).face_count(), 3u);
+  Mesh mesh;
+  const LoadReport report = repaired(file, mesh);
+  EXPECT_EQ(mesh.number_of_faces(), 3u);
+  EXPECT_EQ(inspect(mesh).non_manifold_vertices, 0u);
+  // The edge's two ends are copied (CGAL cuts the fan of three faces apart); the
+  // file's five vertices keep their ids and places, the copies come after them.
+  EXPECT_EQ(report.count("duplicated_vertices"), 4u);
+  ASSERT_EQ(mesh.number_of_vertices(), 9u);
+  EXPECT_EQ(mesh.point(Vertex(4)), Point(0, 0, 1));
+  for (std::size_t v = 5; v < 9; ++v)
+    EXPECT_TRUE(mesh.point(Vertex(v)) == Point(0, 0, 0) || mesh.point(Vertex(v)) == Point(1, 0, 0)) << v;
 }
 
 TEST_F(MeshIo, NonManifoldVertex) {
   const fs::path bowtie = write("bow.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
-  expect_read_error(bowtie, "vertex 0 is a non-manifold vertex");
+  expect_read_error(bowtie, "vertex 0 is a non-manifold vertex", strict());
+  Mesh mesh;
+  const LoadReport report = repaired(bowtie, mesh);
+  EXPECT_EQ(report.summary(), "duplicated 1 non-manifold vertex (the copy is appended after the file's vertices)");
+  ASSERT_EQ(mesh.number_of_vertices(), 6u);
+  EXPECT_EQ(mesh.point(Vertex(5)), Point(0, 0, 0));
+  EXPECT_EQ(inspect(mesh).non_manifold_vertices, 0u);
 }
 
 TEST_F(MeshIo, TwoClosedFansAtOneVertexAreRefused) {
@@ -575,22 +651,71 @@ TEST_F(MeshIo, TwoClosedFansAtOneVertexAreRefused) {
   const fs::path file = write("cones.off",
                               "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
                               "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 5 4\n3 0 4 6\n3 0 6 5\n3 4 5 6\n");
-  expect_read_error(file, "face 4 makes a non-manifold edge or vertex (at a vertex whose faces cannot form one fan)");
+  expect_read_error(file, "face 4 makes a non-manifold edge or vertex (at a vertex whose faces cannot form one fan)",
+                    strict());
+  Mesh mesh;
+  const LoadReport report = repaired(file, mesh);
+  EXPECT_EQ(report.count("duplicated_vertices"), 1u);
+  EXPECT_EQ(report.count("reoriented_faces"), 0u);
+  const MeshInfo info = inspect(mesh);
+  EXPECT_EQ(info.vertices, 8u);
+  EXPECT_EQ(info.components, 2u);
+  EXPECT_TRUE(info.closed);
 }
 
 TEST_F(MeshIo, InconsistentOrientation) {
   const fs::path file = write("o.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
-  expect_read_error(file, "face 1 makes a non-manifold edge or vertex");
-  expect_read_error(file, "edge 1-2 is already used in this direction by another face: inconsistent orientation");
+  expect_read_error(file, "face 1 makes a non-manifold edge or vertex", strict());
+  expect_read_error(file, "edge 1-2 is already used in this direction by another face: inconsistent orientation",
+                    strict());
+  Mesh mesh;
+  const LoadReport report = repaired(file, mesh);
+  EXPECT_EQ(report.summary(), "reversed 1 face to orient the surface consistently");
+  EXPECT_EQ(mesh.number_of_vertices(), 4u);
+  EXPECT_EQ(inspect(mesh).boundary_loops, 1u);
+}
+
+TEST_F(MeshIo, DuplicateFacesAreDropped) {
+  const fs::path file = write("dup.off", "OFF\n3 3 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n3 1 2 0\n");
+  expect_read_error(file, "face 2 makes a non-manifold edge or vertex", strict());
+  Mesh mesh;
+  const LoadReport report = repaired(file, mesh);
+  EXPECT_EQ(report.count("dropped_duplicate_faces"), 2u);
+  EXPECT_EQ(mesh.number_of_faces(), 1u);
+}
+
+TEST_F(MeshIo, CleanFilesAreNotTouched) {
+  const fs::path file = write("ok.off", off_triangle(""));
+  Mesh mesh;
+  const LoadReport report = repaired(file, mesh);
+  EXPECT_FALSE(report.changed());
+  EXPECT_EQ(report.summary(), "");
+  EXPECT_TRUE(same_connectivity(mesh, read_mesh(file, strict())));
+}
+
+TEST_F(MeshIo, FilesRepairedAlikeKeepTheirCorrespondence) {
+  const std::string faces = "3 0 1 2\n3 0 3 4\n";
+  const fs::path a = write("bow-a.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n" + faces);
+  const fs::path b = write("bow-b.off", "OFF\n5 2 0\n0 0 0.1\n1 0 0.1\n1 1 0\n-1 0 0\n-1 -1 0.2\n" + faces);
+  const Mesh ma = read_mesh(a);
+  const Mesh mb = read_mesh(b);
+  EXPECT_TRUE(same_connectivity(ma, mb));
+  EXPECT_EQ(mb.point(Vertex(5)), Point(0, 0, 0.1));
 }
 
 TEST_F(MeshIo, EmptyMesh) {
   const fs::path file = write("pts.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-  expect_read_error(file, "no faces");
-  ReadOptions options;
-  options.allow_empty = true;
-  EXPECT_EQ(read_mesh(file, options).number_of_vertices(), 3u);
-  expect_read_error(write("c.obj", "# nothing\n"), "no faces");
+  expect_read_error(file, "no faces", strict());
+  Mesh points;
+  const LoadReport report = repaired(file, points);
+  EXPECT_TRUE(report.point_set);
+  EXPECT_EQ(report.summary(), "no faces: loaded as a point set");
+  EXPECT_EQ(points.number_of_vertices(), 3u);
+  EXPECT_EQ(points.number_of_faces(), 0u);
+  ReadOptions surfaces;
+  surfaces.allow_point_set = false;
+  expect_read_error(file, "no faces", surfaces);
+  expect_read_error(write("c.obj", "# nothing\n"), "no vertices and no faces");
 }
 
 TEST_F(MeshIo, TruncatedBinaryPly) {

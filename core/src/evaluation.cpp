@@ -29,22 +29,22 @@ std::vector<MetricRequest> every_metric(const PluginRegistry& registry) {
 
 namespace {
 
-Evaluation evaluate_one(const Mesh& reference, const Mesh& distorted, const MetricRequest& request,
-                        Progress& progress) {
+Evaluation evaluate_one(const Mesh& reference, const Mesh& distorted, const MetricRequest& request, Progress& progress,
+                        const PairLabels& labels) {
   Evaluation e;
   e.metric = request.metric->info().id;
   if (progress.cancel_requested()) {
     e.reason = "cancelled before it started";
     return e;
   }
-  if (auto reason = unmet_requirement(request.metric->info(), reference, distorted)) {
+  if (auto reason = unmet_requirement(request.metric->info(), reference, distorted, labels)) {
     e.status = EvaluationStatus::NotApplicable;
     e.reason = *reason;
     return e;
   }
   try {
     e.parameters = resolve_parameters(request.metric->parameters(), &reference, request.parameters);
-    e.result = run_metric(*request.metric, reference, distorted, e.parameters, progress);
+    e.result = run_metric(*request.metric, reference, distorted, e.parameters, progress, labels);
     e.status = EvaluationStatus::Done;
   } catch (const Cancelled&) {
     e.status = EvaluationStatus::Cancelled;
@@ -63,14 +63,14 @@ Evaluation evaluate_one(const Mesh& reference, const Mesh& distorted, const Metr
 
 std::vector<Evaluation> evaluate(const Mesh& reference, const Mesh& distorted,
                                  const std::vector<MetricRequest>& requests, Progress& progress,
-                                 const EvaluationObserver& observer) {
+                                 const EvaluationObserver& observer, const PairLabels& labels) {
   std::vector<Evaluation> out;
   const double n = static_cast<double>(requests.size());
   for (std::size_t i = 0; i < requests.size(); ++i) {
     if (observer.started) observer.started(i);
     Progress stage(progress, requests[i].metric->info().name, static_cast<double>(i) / n,
                    static_cast<double>(i + 1) / n);
-    out.push_back(evaluate_one(reference, distorted, requests[i], stage));
+    out.push_back(evaluate_one(reference, distorted, requests[i], stage, labels));
     if (observer.finished) observer.finished(i, out.back());
   }
   return out;

@@ -100,4 +100,13 @@ void check_soup(const PolygonSoup& soup, const std::filesystem::path& file);
 // of such vertices and stores the index of the first one in *first when given.
 std::size_t count_non_manifold_vertices(const Mesh& mesh, std::size_t* first = nullptr);
 
+// Repairs a soup that does not form a manifold polygon mesh (see read_mesh() for the
+// steps), counting each change in the report. The file's vertex ids are kept; new
+// vertices are appended.
+void repair_soup(PolygonSoup& soup, LoadReport& report);
+
+// Triangulates the faces with more than three corners (CGAL), counting them in the
+// report; false when CGAL cannot.
+bool triangulate(Mesh& mesh, LoadReport& report);
+
 }  // namespace meshqa::detail

@@ -16,13 +16,15 @@ namespace {
 
 std::string at_line(std::size_t line) { return "line " + std::to_string(line) + ": "; }
 
-void read_vertex(Tokenizer& tokens, PolygonSoup& soup, const fs::path& file) {
+// Returns true when the line has more values (a weight or a colour: not kept).
+bool read_vertex(Tokenizer& tokens, PolygonSoup& soup, const fs::path& file) {
   for (int axis = 0; axis < 3; ++axis) {
     const std::string_view token = tokens.next_on_line();
     if (token.empty()) fail(file, at_line(tokens.line()) + "a vertex needs 3 coordinates");
     soup.coords.push_back(to_double(token, tokens.line(), file));
   }
   if (soup.vertex_count() > std::numeric_limits<std::uint32_t>::max()) fail(file, "too many vertices");
+  return !tokens.next_on_line().empty();
 }
 
 // The vertex of one face corner, as a 0-based index (possibly beyond the vertices
@@ -71,18 +73,37 @@ PolygonSoup read_obj(std::string_view data, const fs::path& file) {
   PolygonSoup soup;
   soup.face_offsets.push_back(0);
   std::vector<std::size_t> face_lines;
+  std::size_t texture_lines = 0;
+  std::size_t normal_lines = 0;
+  std::size_t line_elements = 0;
+  std::size_t longer_vertices = 0;
   Tokenizer tokens(data, true);
   while (!tokens.at_end()) {
     const std::string_view keyword = tokens.next();
     if (keyword == "v") {
-      read_vertex(tokens, soup, file);
+      if (read_vertex(tokens, soup, file)) ++longer_vertices;
     } else if (keyword == "f") {
       face_lines.push_back(tokens.line());
       read_face(tokens, soup, file);
+    } else if (keyword == "vt") {
+      ++texture_lines;
+    } else if (keyword == "vn") {
+      ++normal_lines;
+    } else if (keyword == "l") {
+      ++line_elements;
     }
     tokens.skip_line();
   }
   check_forward_references(soup, face_lines, file);
+  auto note = [&soup](std::size_t count, const char* what, const char* keyword) {
+    if (count > 0)
+      soup.ignored.push_back(std::string(what) + " (" + std::to_string(count) + " " + keyword +
+                             (count == 1 ? " line)" : " lines)"));
+  };
+  note(longer_vertices, "values after x y z (a weight or a colour)", "v");
+  note(texture_lines, "texture coordinates", "vt");
+  note(normal_lines, "normals", "vn");
+  note(line_elements, "polylines", "l");
   return soup;
 }
 

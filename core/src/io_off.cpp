@@ -25,6 +25,7 @@ constexpr std::uint64_t kMinFaceBytes = 2;
 
 struct OffHeader {
   bool extra_vertex_values = false;
+  std::string keyword;  // "COFF", "NOFF", ...
   std::int64_t vertices = 0;
   std::int64_t faces = 0;
 };
@@ -38,6 +39,7 @@ OffHeader read_header(Tokenizer& tokens, const fs::path& file) {
                    " (points of another dimension than 3) is not supported");
   OffHeader header;
   header.extra_vertex_values = keyword.size() > 3;
+  header.keyword = std::string(keyword);
 
   std::string_view counts[4];
   std::size_t found = 0;
@@ -92,6 +94,7 @@ void read_faces(Tokenizer& tokens, const OffHeader& header, PolygonSoup& soup, c
   soup.face_offsets.reserve(count + 1);
   soup.face_offsets.push_back(0);
   soup.indices.reserve(std::min<std::size_t>(3 * count, tokens.remaining() / 2));
+  std::size_t extra_face_values = 0;
   for (std::size_t f = 0; f < count; ++f) {
     std::int64_t size = 0;
     if (!next_integer(tokens, file, size)) fail_truncated(file, "faces", header.faces, f);
@@ -109,10 +112,29 @@ void read_faces(Tokenizer& tokens, const OffHeader& header, PolygonSoup& soup, c
                        std::to_string(index) + " but there are only " + std::to_string(header.vertices) + " vertices");
       soup.indices.push_back(static_cast<std::uint32_t>(index));
     }
-    tokens.skip_line();  // an optional face colour
+    if (!tokens.next_on_line().empty()) ++extra_face_values;  // a face colour
+    tokens.skip_line();
     if (soup.indices.size() > std::numeric_limits<std::uint32_t>::max()) fail(file, "too many face corners");
     soup.face_offsets.push_back(static_cast<std::uint32_t>(soup.indices.size()));
   }
+  if (extra_face_values > 0)
+    soup.ignored.push_back("face colours (" + std::to_string(extra_face_values) +
+                           (extra_face_values == 1 ? " face)" : " faces)"));
+}
+
+// The per-vertex values that the keyword's prefixes announce, which are skipped.
+void note_vertex_extras(const OffHeader& header, PolygonSoup& soup) {
+  const std::string& k = header.keyword;
+  const std::size_t off = k.size() - 3;  // the prefixes come before "OFF"
+  const std::string prefixes = k.substr(0, off);
+  std::vector<std::string> what;
+  if (prefixes.find("ST") != std::string::npos) what.emplace_back("texture coordinates");
+  if (prefixes.find('C') != std::string::npos) what.emplace_back("colours");
+  if (prefixes.find('N') != std::string::npos) what.emplace_back("normals");
+  if (what.empty() || header.vertices == 0) return;
+  std::string text = "vertex ";
+  for (std::size_t i = 0; i < what.size(); ++i) text += (i == 0 ? "" : i + 1 == what.size() ? " and " : ", ") + what[i];
+  soup.ignored.push_back(text + " (" + k + ")");
 }
 
 }  // namespace
@@ -124,6 +146,7 @@ PolygonSoup read_off(std::string_view data, const fs::path& file) {
   PolygonSoup soup;
   read_vertices(tokens, header, soup, file);
   read_faces(tokens, header, soup, file);
+  note_vertex_extras(header, soup);
   return soup;
 }
 

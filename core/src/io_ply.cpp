@@ -426,6 +426,30 @@ void read_ascii(const Header& header, std::string_view body, SoupBuilder& soup, 
 
 }  // namespace
 
+namespace {
+
+// The vertex and face properties besides the geometry, and the other elements
+// with items, named as the header names them.
+std::vector<std::string> ignored_parts(const Header& header) {
+  std::vector<std::string> ignored;
+  for (std::size_t e = 0; e < header.elements.size(); ++e) {
+    const Element& element = header.elements[e];
+    if (element.count == 0) continue;
+    const bool mesh_element = e == header.vertex_element || e == header.face_element;
+    if (!mesh_element) {
+      ignored.push_back("element '" + element.name + "' (" + std::to_string(element.count) + " items)");
+      continue;
+    }
+    std::string names;
+    for (const Property& property : element.properties)
+      if (property.role == Role::Skip) names += (names.empty() ? "" : ", ") + property.name;
+    if (!names.empty()) ignored.push_back(element.name + " properties " + names);
+  }
+  return ignored;
+}
+
+}  // namespace
+
 PolygonSoup read_ply(std::string_view data, const fs::path& file) {
   const Header header = read_header(data, file);
   const std::string_view body = data.substr(header.body_offset);
@@ -441,6 +465,7 @@ PolygonSoup read_ply(std::string_view data, const fs::path& file) {
     read_ascii(header, body, builder, file);
   else
     read_binary(header, body, builder, file);
+  soup.ignored = ignored_parts(header);
   return soup;
 }
 

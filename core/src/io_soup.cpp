@@ -54,20 +54,21 @@ std::optional<std::uint32_t> repeated_vertex(const std::uint32_t* begin, const s
   return *it;
 }
 
-void check_faces(const PolygonSoup& soup, const fs::path& file, const ReadOptions& options) {
-  if (soup.face_count() == 0 && !options.allow_empty) detail::fail(file, "no faces");
+// What makes a soup unusable as it stands, with the messages of strict mode: faces
+// with fewer than three corners or a repeated corner, and polygons where triangles
+// are required.
+std::optional<std::string> face_problem(const PolygonSoup& soup, bool require_triangles) {
   for (std::size_t f = 0; f < soup.face_count(); ++f) {
     const std::uint32_t* begin = soup.indices.data() + soup.face_offsets[f];
     const std::uint32_t* end = soup.indices.data() + soup.face_offsets[f + 1];
     const auto size = static_cast<std::size_t>(end - begin);
-    if (size < 3)
-      detail::fail(file, face_name(f) + " has only " + std::to_string(size) + " vertices (a face needs at least 3)");
-    if (options.require_triangles && size != 3)
-      detail::fail(file,
-                   face_name(f) + " has " + std::to_string(size) + " vertices; only triangle meshes are supported");
+    if (size < 3) return face_name(f) + " has only " + std::to_string(size) + " vertices (a face needs at least 3)";
+    if (require_triangles && size != 3)
+      return face_name(f) + " has " + std::to_string(size) + " vertices; only triangle meshes are supported";
     if (const auto repeated = repeated_vertex(begin, end))
-      detail::fail(file, face_name(f) + " repeats vertex " + std::to_string(*repeated) + " (degenerate face)");
+      return face_name(f) + " repeats vertex " + std::to_string(*repeated) + " (degenerate face)";
   }
+  return std::nullopt;
 }
 
 // Says why Surface_mesh refused a face: an edge that already has faces on both
@@ -87,10 +88,18 @@ std::string refusal_reason(const Mesh& mesh, const std::vector<Vertex>& corners)
   return "at a vertex whose faces cannot form one fan";
 }
 
-Mesh build_mesh(const PolygonSoup& soup, const fs::path& file) {
+// The mesh, or why Surface_mesh cannot hold the soup as it stands (the soup's faces
+// have at least three distinct corners each).
+struct Built {
+  Mesh mesh;
+  std::string problem;  // empty when the mesh is sound
+};
+
+Built try_build(const PolygonSoup& soup) {
   const std::size_t vertices = soup.vertex_count();
   const std::size_t faces = soup.face_count();
-  Mesh mesh;
+  Built built;
+  Mesh& mesh = built.mesh;
   mesh.reserve(static_cast<Mesh::size_type>(vertices),
                static_cast<Mesh::size_type>(std::max(vertices + faces, soup.indices.size() / 2 + 3)),
                static_cast<Mesh::size_type>(faces));
@@ -102,14 +111,57 @@ Mesh build_mesh(const PolygonSoup& soup, const fs::path& file) {
     corners.clear();
     for (std::uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
       corners.push_back(Vertex(soup.indices[i]));
-    if (mesh.add_face(corners) == Mesh::null_face())
-      detail::fail(file, face_name(f) + " makes a non-manifold edge or vertex (" + refusal_reason(mesh, corners) + ")");
+    if (mesh.add_face(corners) == Mesh::null_face()) {
+      built.problem = face_name(f) + " makes a non-manifold edge or vertex (" + refusal_reason(mesh, corners) + ")";
+      return built;
+    }
   }
 
   std::size_t first = 0;
   if (detail::count_non_manifold_vertices(mesh, &first) > 0)
-    detail::fail(file, "vertex " + std::to_string(first) + " is a non-manifold vertex (its faces do not form one fan)");
+    built.problem = "vertex " + std::to_string(first) + " is a non-manifold vertex (its faces do not form one fan)";
+  return built;
+}
+
+Mesh point_set(const PolygonSoup& soup) {
+  Mesh mesh;
+  mesh.reserve(static_cast<Mesh::size_type>(soup.vertex_count()), 0, 0);
+  for (std::size_t v = 0; v < soup.vertex_count(); ++v)
+    mesh.add_vertex(Point(soup.coords[3 * v], soup.coords[3 * v + 1], soup.coords[3 * v + 2]));
   return mesh;
+}
+
+// From a checked soup to the mesh the options ask for: as it is when it is clean,
+// repaired (and reported) when not, refused when strict.
+Mesh build_mesh(PolygonSoup soup, const fs::path& file, const ReadOptions& options) {
+  LoadReport local;
+  LoadReport& report = options.report ? *options.report : local;
+  report = {};
+  report.ignored = soup.ignored;
+  if (soup.face_count() == 0) {
+    if (soup.vertex_count() == 0) detail::fail(file, "no vertices and no faces");
+    if (options.strict || !options.allow_point_set) detail::fail(file, "no faces");
+    report.point_set = true;
+    return point_set(soup);
+  }
+  if (options.strict) {
+    if (auto problem = face_problem(soup, options.require_triangles)) detail::fail(file, *problem);
+    Built built = try_build(soup);
+    if (!built.problem.empty()) detail::fail(file, built.problem);
+    return std::move(built.mesh);
+  }
+  const bool faces_sound = !face_problem(soup, false);
+  Built built;
+  if (faces_sound) built = try_build(soup);
+  if (!faces_sound || !built.problem.empty()) {
+    detail::repair_soup(soup, report);
+    if (soup.face_count() == 0) detail::fail(file, "no faces left after dropping the degenerate ones");
+    built = try_build(soup);
+    if (!built.problem.empty()) detail::fail(file, "cannot be repaired: " + built.problem);
+  }
+  if (options.require_triangles && !detail::triangulate(built.mesh, report))
+    detail::fail(file, "a polygon cannot be triangulated");
+  return std::move(built.mesh);
 }
 
 PolygonSoup read_soup(const fs::path& file) {
@@ -170,17 +222,12 @@ PolygonSoup read_polygon_soup(const fs::path& file) {
 Mesh mesh_from_soup(const PolygonSoup& soup, const fs::path& file, const ReadOptions& options) {
   return guarded(file, [&] {
     detail::check_soup(soup, file);
-    check_faces(soup, file, options);
-    return build_mesh(soup, file);
+    return build_mesh(soup, file, options);
   });
 }
 
 Mesh read_mesh(const fs::path& file, const ReadOptions& options) {
-  return guarded(file, [&] {
-    const PolygonSoup soup = read_soup(file);
-    check_faces(soup, file, options);
-    return build_mesh(soup, file);
-  });
+  return guarded(file, [&] { return build_mesh(read_soup(file), file, options); });
 }
 
 }  // namespace meshqa

@@ -336,7 +336,13 @@ class JobRunner {
       add(base_row(job_, pending[i]), status_name(e.status), e.reason,
           e.result ? e.result->scalars : std::vector<Scalar>{}, e.result ? e.result->seconds : 0, false);
     };
-    evaluate(*reference, *distorted, requests, quiet, observer);
+    evaluate(*reference, *distorted, requests, quiet, observer, labels());
+  }
+
+  // The reference's file, and the distorted file or what made the distorted mesh.
+  PairLabels labels() const {
+    if (job_.pair) return {job_.reference_file, job_.pair->distorted};
+    return {job_.reference_file, job_.distortion->label + " of " + job_.reference_file};
   }
 
   Mesh distorted_mesh(const Mesh& reference) {
@@ -347,8 +353,8 @@ class JobRunner {
     Progress quiet;
     quiet.link_cancel(progress_);
     try {
-      Mesh out =
-          run_filter(*filter, reference, resolve_parameters(filter->parameters(), &reference, job_.parameters), quiet);
+      Mesh out = run_filter(*filter, reference, resolve_parameters(filter->parameters(), &reference, job_.parameters),
+                            quiet, job_.reference_file);
       cache_.store_mesh(job_, out);
       return out;
     } catch (const Cancelled&) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "meshqa/io.h"
 #include "meshqa/mesh_fwd.h"
 
 namespace meshqa {
@@ -26,6 +27,7 @@ namespace py = pybind11;
 struct PyMesh {
   std::shared_ptr<const Mesh> mesh;
   std::string source;  // the file it was read from, or "<arrays>"
+  LoadReport repairs;  // what loading changed (nothing for a filter's result)
 };
 
 // The plugins the module sees: those of MESHQA_PLUGIN_PATH, the per-user folder,

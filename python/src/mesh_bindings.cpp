@@ -84,15 +84,25 @@ PolygonSoup soup_from(const py::array& vertices_in, const py::object& faces_in) 
   return soup;
 }
 
-PyMesh mesh_from_arrays(const py::array& vertices, const py::object& faces) {
+PyMesh mesh_from_arrays(const py::array& vertices, const py::object& faces, bool strict) {
   const PolygonSoup soup = soup_from(vertices, faces);
   ReadOptions options;
   options.require_triangles = false;
+  options.strict = strict;
+  LoadReport report;
+  options.report = &report;
   try {
-    return {std::make_shared<const Mesh>(mesh_from_soup(soup, kArrays, options)), kArrays};
+    return {std::make_shared<const Mesh>(mesh_from_soup(soup, kArrays, options)), kArrays, report};
   } catch (const FileError& e) {
     throw py::value_error(e.problem());  // "face 2 repeats vertex 4": the row, as the file reader names it
   }
+}
+
+py::dict repairs_of(const PyMesh& m) {
+  py::dict out;
+  for (const Repair& r : m.repairs.repairs) out[py::str(r.kind)] = r.count;
+  if (m.repairs.point_set) out["point_set"] = true;
+  return out;
 }
 
 Floats vertices_of(const PyMesh& m) {
@@ -170,12 +180,25 @@ void bind_mesh(py::module_& m) {
 
 Mesh(vertices, faces) builds one from an N x 3 array of coordinates and an M x k
 integer array of vertex indices (or a list of index lists for polygons). The input
-is checked like a file: finite coordinates, indices in range, no face repeating a
-vertex, a manifold surface; a problem raises ValueError naming the row.
+is checked like a file: finite coordinates and indices in range, or ValueError
+naming the row. Faces that do not form a manifold surface are repaired as files
+are (see load()) and `repairs` says how; strict=True raises ValueError instead.
 
 A Mesh never changes: filters return new meshes. `vertices`, `faces` and
 `polygons` return copies.)")
-      .def(py::init(&mesh_from_arrays), py::arg("vertices"), py::arg("faces"))
+      .def(py::init(&mesh_from_arrays), py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("strict") = false)
+      .def_property_readonly("repairs", &repairs_of,
+                             "what loading changed: {kind: count}, e.g. {'dropped_duplicate_faces': 2} "
+                             "(empty for a clean file); `repair_notes` has the words")
+      .def_property_readonly(
+          "repair_notes",
+          [](const PyMesh& p) {
+            std::vector<std::string> notes;
+            for (const Repair& r : p.repairs.repairs) notes.push_back(r.text());
+            if (p.repairs.point_set) notes.push_back("no faces: loaded as a point set");
+            return notes;
+          },
+          "what loading changed, one sentence per kind")
       .def_property_readonly("vertices", &vertices_of, "N x 3 float64 array of the coordinates (a copy)")
       .def_property_readonly("faces", &faces_of,
                              "M x k int64 array of vertex indices (a copy); ValueError when the faces differ in size")
@@ -207,14 +230,22 @@ A Mesh never changes: filters return new meshes. `vertices`, `faces` and
 
   m.def(
       "load",
-      [](const std::string& path, bool triangles) {
+      [](const std::string& path, bool triangles, bool strict) {
         ReadOptions options;
         options.require_triangles = triangles;
+        options.strict = strict;
+        LoadReport report;
+        options.report = &report;
         py::gil_scoped_release release;
-        return PyMesh{std::make_shared<const Mesh>(read_mesh(path, options)), path};
+        auto mesh = std::make_shared<const Mesh>(read_mesh(path, options));
+        return PyMesh{std::move(mesh), path, std::move(report)};
       },
-      py::arg("path"), py::arg("triangles") = false,
-      "reads OFF, OBJ, PLY or STL; triangles=True refuses polygons with more corners");
+      py::arg("path"), py::arg("triangles") = false, py::arg("strict") = false,
+      "reads OFF, OBJ, PLY or STL. A file that is not a clean manifold polygon mesh is repaired with CGAL "
+      "(repeated corners, pinched, degenerate and duplicate faces, orientation, non-manifold vertices and "
+      "edges, whose copies are appended after the file's vertices) and `repairs` counts each change; a file "
+      "with no faces loads as a point set. triangles=True triangulates polygons (reported too). strict=True "
+      "refuses all of this with the reason instead.");
 }
 
 }  // namespace meshqa::python

@@ -172,7 +172,12 @@ PyMesh run_filter_py(const std::string& id, const py::handle& input, const py::o
         *out = run_filter(*filter, mesh, resolve_parameters(filter->parameters(), &mesh, given), stage);
       },
       progress, threads);
-  return {std::move(out), id + "(" + input.cast<const PyMesh&>().source + ")"};
+  return {std::move(out), id + "(" + input.cast<const PyMesh&>().source + ")", {}};
+}
+
+// The meshes' sources ("bunny.off", "laplacian(bunny.off)") name them in reasons.
+PairLabels labels_of(const py::handle& ref, const py::handle& dist) {
+  return {ref.cast<const PyMesh&>().source, dist.cast<const PyMesh&>().source};
 }
 
 py::dict run_metric_py(const std::string& id, const py::handle& ref, const py::handle& dist, const py::object& progress,
@@ -187,7 +192,7 @@ py::dict run_metric_py(const std::string& id, const py::handle& ref, const py::h
       [&](Progress& p) {
         Progress stage(p, metric->info().name);
         result = run_metric(*metric, reference, distorted, resolve_parameters(metric->parameters(), &reference, given),
-                            stage);
+                            stage, labels_of(ref, dist));
       },
       progress, threads);
   return result_dict(std::move(result));
@@ -207,7 +212,9 @@ py::list evaluate_py(const py::handle& ref, const py::handle& dist, const std::o
       requests.push_back({metric, {}});
     }
   std::vector<Evaluation> evaluations;
-  run_interruptible([&](Progress& p) { evaluations = evaluate(reference, distorted, requests, p); }, progress, threads);
+  const PairLabels labels = labels_of(ref, dist);
+  run_interruptible([&](Progress& p) { evaluations = evaluate(reference, distorted, requests, p, {}, labels); },
+                    progress, threads);
   py::list out;
   for (std::size_t i = 0; i < evaluations.size(); ++i) {
     Evaluation& e = evaluations[i];

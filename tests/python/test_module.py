@@ -85,13 +85,43 @@ def test_arrays_round_trip_through_a_mesh_and_a_file(tmp_path):
     (np.zeros((3, 2)), [[0, 1, 2]], "N x 3"),
     (np.array([[0, 0, 0], [1, 0, 0], [0, np.nan, 0]]), [[0, 1, 2]], "vertices[2]"),
     (np.eye(3), [[0, 1, 5]], "faces[0] refers to vertex 5"),
-    (np.eye(3), [[0, 1, 1]], "face 0"),
+    (np.eye(3), [[0, 1, 1]], "no faces left after dropping the degenerate ones"),
     (np.eye(3).astype(complex), [[0, 1, 2]], "real numbers"),
     (np.eye(3), np.array([[0.0, 1.0, 2.0]]), "integers"),
 ])
 def test_bad_arrays_give_a_value_error_naming_the_row(vertices, faces, message):
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")):
         meshqa.Mesh(vertices, faces)
+
+
+def test_repairs_are_reported_and_strict_refuses():
+    points = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [-1, 0, 0], [-1, -1, 0.0]])
+    bowtie = [[0, 1, 2], [0, 3, 4]]
+    with pytest.raises(ValueError, match="vertex 0 is a non-manifold vertex"):
+        meshqa.Mesh(points, bowtie, strict=True)
+    mesh = meshqa.Mesh(points, bowtie)
+    assert mesh.repairs == {"duplicated_vertices": 1}
+    assert mesh.repair_notes == ["duplicated 1 non-manifold vertex (the copy is appended after the file's vertices)"]
+    assert mesh.vertex_count == 6
+    np.testing.assert_array_equal(mesh.vertices[:5], points)
+    np.testing.assert_array_equal(mesh.vertices[5], points[0])
+    assert meshqa.Mesh(points, [[0, 1, 2]]).repairs == {}
+
+
+def test_load_repairs_triangulates_and_reads_point_sets(tmp_path):
+    quad = tmp_path / "quad.off"
+    quad.write_text("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
+    assert meshqa.load(str(quad)).repairs == {}
+    triangles = meshqa.load(str(quad), triangles=True)
+    assert triangles.repairs == {"triangulated_polygons": 1}
+    assert triangles.face_count == 2
+    with pytest.raises(meshqa.FileError, match="only triangle meshes are supported"):
+        meshqa.load(str(quad), triangles=True, strict=True)
+    points = tmp_path / "points.off"
+    points.write_text("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+    cloud = meshqa.load(str(points))
+    assert cloud.repairs == {"point_set": True}
+    assert (cloud.vertex_count, cloud.face_count) == (3, 0)
 
 
 def test_filters_return_new_meshes_and_check_their_keywords(pair):

@@ -58,8 +58,10 @@ MESHQA_CORE_EXPORT std::vector<MetricRequest> every_metric(const PluginRegistry&
 // as a sub-stage of `progress` named after the metric. Anything a metric throws
 // makes it failed with the message; after a cancel request, the running metric and
 // the rest are cancelled. Never throws for a metric's sake.
+// The labels name the meshes (their files) in the reasons.
 MESHQA_CORE_EXPORT std::vector<Evaluation> evaluate(const Mesh& reference, const Mesh& distorted,
                                                     const std::vector<MetricRequest>& requests, Progress& progress,
-                                                    const EvaluationObserver& observer = {});
+                                                    const EvaluationObserver& observer = {},
+                                                    const PairLabels& labels = {});
 
 }  // namespace meshqa

@@ -28,29 +28,70 @@ struct PolygonSoup {
   std::vector<double> coords;               // x0 y0 z0 x1 y1 z1 ...
   std::vector<std::uint32_t> face_offsets;  // face f = indices[face_offsets[f] .. face_offsets[f+1])
   std::vector<std::uint32_t> indices;
+  // What the file holds beyond the geometry, which meshqa does not keep: "vertex
+  // properties red, green, blue", "texture coordinates (8 vt lines)".
+  std::vector<std::string> ignored;
   std::size_t vertex_count() const { return coords.size() / 3; }
   std::size_t face_count() const { return face_offsets.empty() ? 0 : face_offsets.size() - 1; }
 };
 
+// One kind of change that loading made so that a file becomes a usable mesh.
+struct Repair {
+  std::string kind;  // "dropped_duplicate_faces", "duplicated_vertices", ... (see text())
+  std::size_t count = 0;
+  // "dropped 2 duplicate faces": the words every front end shows.
+  MESHQA_CORE_EXPORT std::string text() const;
+};
+
+// What loading changed, kind by kind, in the order the changes were made.
+struct LoadReport {
+  std::vector<Repair> repairs;
+  bool point_set = false;  // the file has vertices and no faces
+  // What the file holds beyond the geometry and is not kept (see PolygonSoup).
+  std::vector<std::string> ignored;
+  bool changed() const { return !repairs.empty(); }
+  MESHQA_CORE_EXPORT std::size_t count(const std::string& kind) const;  // 0 when not made
+  // The repairs' texts, the point set and what was ignored, joined by "; ".
+  MESHQA_CORE_EXPORT std::string summary() const;
+  MESHQA_CORE_EXPORT void add(const std::string& kind, std::size_t count);
+};
+
 struct ReadOptions {
-  // Refuse polygons with more than three corners (most metrics need triangles).
+  // Hand on triangles only: polygons with more corners are triangulated (reported
+  // as a repair), or refused when strict.
   bool require_triangles = true;
-  // Refuse a file without faces (a point cloud is not a surface).
-  bool allow_empty = false;
+  // Refuse, with the reason, any file that is not already a clean manifold polygon
+  // mesh, instead of repairing it; a file without faces is refused too.
+  bool strict = false;
+  // A file with vertices and no faces loads as a point set (not when strict).
+  bool allow_point_set = true;
+  // Where to say what was repaired; may be null.
+  LoadReport* report = nullptr;
 };
 
 // Reads and validates a mesh file. Checks, each with its own message: the file is
 // readable, its header and element counts are sound and fit the file size, no data
-// is missing (truncated), indices are in range, coordinates are finite, no face
-// repeats a vertex, faces are triangles (if required), and the faces form a
-// manifold surface.
+// is missing (truncated), indices are in range and coordinates are finite.
+//
+// A soup that does not form a manifold polygon mesh is repaired with CGAL's Polygon
+// Mesh Processing, in this order: repeated corners are removed from faces, faces
+// that pass through a point twice are split, faces left with fewer than three
+// corners and duplicate faces are dropped, faces are oriented consistently, and
+// vertices where the surface is not manifold (non-manifold edges and vertices,
+// orientation seams) are duplicated. Vertex ids hold: vertex j of the file is
+// vertex j of the mesh (a vertex no face uses any more stays, isolated), and the
+// duplicates come after the file's vertices, so that two files repaired alike
+// still correspond vertex by vertex. Polygons are then triangulated where
+// triangles are required. Each change is counted in options.report; with
+// options.strict the first problem is refused instead.
 MESHQA_CORE_EXPORT Mesh read_mesh(const std::filesystem::path& file, const ReadOptions& options = {});
 
 // Reads a file into a polygon soup without building topology (still validated for
 // syntax, counts, indices and finiteness).
 MESHQA_CORE_EXPORT PolygonSoup read_polygon_soup(const std::filesystem::path& file);
 
-// Builds a Surface_mesh from a soup; the file name is used in error messages only.
+// Builds a Surface_mesh from a soup, repairing it as read_mesh() does; the file name
+// is used in error messages only.
 MESHQA_CORE_EXPORT Mesh mesh_from_soup(const PolygonSoup& soup, const std::filesystem::path& file,
                                        const ReadOptions& options = {});
 

@@ -30,7 +30,7 @@ constexpr int kInterfaceMinor = 0;
 enum class Requirement {
   TriangleMesh,       // every face is a triangle
   Manifold,           // no non-manifold vertex
-  SameVertexCount,    // metric: reference and distorted have as many vertices
+  SameVertexCount,    // metric: vertex j ↔ vertex j (as many vertices; the same faces where both have faces)
   SameConnectivity,   // metric: identical faces, vertex j ↔ vertex j
   FiniteCoordinates,  // every coordinate is a finite number
 };
@@ -94,19 +94,31 @@ class MESHQA_CORE_EXPORT Metric {
                                Progress& progress) const = 0;
 };
 
-// Why a filter cannot run on this mesh, or nothing when it can.
-MESHQA_CORE_EXPORT std::optional<std::string> unmet_requirement(const PluginInfo& info, const Mesh& input);
-// Why a metric cannot compare these meshes, or nothing when it can.
+// How messages name the meshes: their files, where the caller knows them.
+struct PairLabels {
+  std::string reference;
+  std::string distorted;
+};
+
+// Why a filter cannot run on this mesh, or nothing when it can. A point set (no
+// faces) fails every requirement that needs a surface (triangles, same faces,
+// manifold). The label names the mesh in the reason.
+MESHQA_CORE_EXPORT std::optional<std::string> unmet_requirement(const PluginInfo& info, const Mesh& input,
+                                                                const std::string& label = {});
+// Why a metric cannot compare these meshes, or nothing when it can. A vertex
+// correspondence (SameVertexCount) is checked beyond the count: where both meshes
+// have faces, the faces must be the same, so that a reordered copy is refused.
 MESHQA_CORE_EXPORT std::optional<std::string> unmet_requirement(const PluginInfo& info, const Mesh& reference,
-                                                                const Mesh& distorted);
+                                                                const Mesh& distorted, const PairLabels& labels = {});
 
 // Runs a filter or metric after checking requirements and resolving parameters;
 // throws PreconditionError with the reason when a requirement is not met. The
 // metric's time is measured here, so every front end reports the same thing.
 MESHQA_CORE_EXPORT Mesh run_filter(const Filter& filter, const Mesh& input, const ParamValues& params,
-                                   Progress& progress);
+                                   Progress& progress, const std::string& label = {});
 MESHQA_CORE_EXPORT MetricResult run_metric(const Metric& metric, const Mesh& reference, const Mesh& distorted,
-                                           const ParamValues& params, Progress& progress);
+                                           const ParamValues& params, Progress& progress,
+                                           const PairLabels& labels = {});
 
 // What a module provides: `return {my_filter(), my_metric()};`.
 struct Providers {
