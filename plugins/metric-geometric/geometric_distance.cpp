@@ -4,6 +4,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Simple_cartesian.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -23,8 +24,30 @@
 namespace meshqa {
 namespace {
 
-using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+// The search trees run in plain double arithmetic. With the mesh's kernel (exact
+// predicates) every comparison of two distances that its interval filter cannot
+// decide is redone with GMP numbers: a planar mesh measured against itself puts
+// nearly every sample exactly on a face (ties at distance 0), and one vertex at
+// 1e38 makes every interval useless, and each took minutes on the 1,197-vertex hand
+// instead of a second. A tie only decides which of the closest faces is returned;
+// the distance is the same.
+using TreeKernel = CGAL::Simple_cartesian<double>;
+using TreePoint = TreeKernel::Point_3;
+
+TreePoint tree_point(const Point& p) { return TreePoint(p.x(), p.y(), p.z()); }
+
+struct TreePointMap {
+  using key_type = Vertex;
+  using value_type = TreePoint;
+  using reference = TreePoint;
+  using category = boost::readable_property_map_tag;
+  const Mesh* mesh = nullptr;
+  friend TreePoint get(const TreePointMap& map, Vertex v) { return tree_point(map.mesh->point(v)); }
+};
+
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, TreePointMap, CGAL::Tag_true /* one mesh */,
+                                                           CGAL::Tag_false /* no cached triangle */>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<TreeKernel, Primitive>>;
 
 // Face samples are measured in chunks of this size: small enough to bound memory
 // on huge meshes, large enough to keep every core busy.
@@ -40,8 +63,9 @@ void for_each_index(std::size_t n, bool parallel, WorkCounter& counter, const Bo
 constexpr double kMaxTolerance = 1e-4;
 // Refinement limits, reached only by pathological inputs; the bound then says so.
 constexpr int kMaxRounds = 40;
-constexpr std::size_t kMaxSplit = std::size_t{1} << 16;  // pieces split per round
-constexpr std::size_t kBatch = std::size_t{1} << 16;     // pieces assessed at once
+constexpr std::size_t kMaxSplit = std::size_t{1} << 16;        // pieces split per round
+constexpr std::size_t kBatch = std::size_t{1} << 16;           // pieces assessed at once
+constexpr std::size_t kMinSplitBudget = std::size_t{1} << 17;  // pieces split in all, plus one per face
 
 void check_surface(const Mesh& mesh, const char* which) {
   if (mesh.number_of_faces() == 0)
@@ -61,8 +85,9 @@ struct Hit {
 };
 
 Hit closest(const Tree& tree, const Point& p) {
-  const auto [q, face] = tree.closest_point_and_primitive(p);
-  return {std::sqrt(CGAL::squared_distance(p, q)), face};
+  const TreePoint query = tree_point(p);
+  const auto [q, face] = tree.closest_point_and_primitive(query);
+  return {std::sqrt(CGAL::squared_distance(query, q)), face};
 }
 
 std::array<Point, 3> corners(const Mesh& mesh, Face f) {
@@ -249,6 +274,14 @@ class MaxRefiner {
         converged_ = false;
         break;
       }
+      if (split_so_far_ + doubtful.size() > split_budget()) {
+        // Overlapping or folded surfaces (a scan flattened onto a plane) can keep
+        // most pieces doubtful down to rounding noise; stop, and say so in the bound.
+        for (const Candidate& c : doubtful) bound_ = std::max(bound_, c.bound);
+        converged_ = false;
+        break;
+      }
+      split_so_far_ += doubtful.size();
       std::vector<Piece> children = split(doubtful);
       doubtful.clear();
       for (std::size_t begin = 0; begin < children.size(); begin += kBatch) {
@@ -267,6 +300,11 @@ class MaxRefiner {
   };
 
   double tolerance() const { return kMaxTolerance * best_ + floor_; }
+
+  // Pieces split in all rounds together. Ordinary pairs split a few thousand (the
+  // armadillo and its Laplacian copy: 1,400 over 12 rounds); the budget scales with
+  // the mesh so that the initial pass stays the larger part of the work.
+  std::size_t split_budget() const { return kMinSplitBudget + mesh_.number_of_faces(); }
 
   // Bounds the pieces, raises the best distance, and appends the pieces that might
   // still hold a larger one to doubtful. A piece that its corners do not settle has
@@ -348,6 +386,7 @@ class MaxRefiner {
   double best_ = 0;
   double bound_ = 0;
   bool converged_ = true;
+  std::size_t split_so_far_ = 0;
 };
 
 struct Direction {
@@ -397,7 +436,7 @@ DistanceStats symmetric_stats(const Direction& a, const Direction& b) {
 // Built and accelerated up front: both are otherwise done lazily by the first
 // query, which would serialise the parallel loop behind a lock.
 void prepare(Tree& tree, const Mesh& mesh) {
-  tree.insert(faces(mesh).first, faces(mesh).second, mesh);
+  tree.insert(faces(mesh).first, faces(mesh).second, mesh, TreePointMap{&mesh});
   tree.build();
   tree.accelerate_distance_queries();
 }
