@@ -33,6 +33,16 @@ meshqa_add_test_executable(test_plugins
   LIBRARIES meshqa::core Qt6::Core)
 add_dependencies(test_plugins meshqa_plugins)
 
+# Every metric on degenerate and extreme geometry; each case under a time limit.
+add_executable(test_degenerate test_degenerate.cpp test_meshes.cpp)
+target_link_libraries(test_degenerate PRIVATE meshqa::core Qt6::Core GTest::gtest)
+target_compile_definitions(test_degenerate PRIVATE MESHQA_PLUGIN_DIR="${MESHQA_PLUGIN_OUTPUT_DIR}"
+  MESHQA_TEST_DATA_DIR="${MESHQA_TEST_DATA_DIR}")
+meshqa_set_warnings(test_degenerate)
+meshqa_use_pch(test_degenerate)
+gtest_discover_tests(test_degenerate DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+add_dependencies(test_degenerate meshqa_plugins)
+
 # Algorithms, called directly (no plugin loading).
 meshqa_add_test_executable(test_algorithms
   SOURCES test_laplacian.cpp test_3drwpsnr.cpp test_geometric.cpp test_meshes.cpp

@@ -119,13 +119,19 @@ namespace {
 
 // A number the host passes on is a number: NaN never, and an infinite headline only
 // where the metric declares it as an end of its range (3DrwPSNR of identical meshes).
-void check_values(const MetricInfo& info, const MetricResult& result) {
+void check_values(const MetricInfo& info, const MetricResult& result, const PairLabels& labels) {
+  const std::string on =
+      labels.reference.empty() ? std::string() : " on " + labels.reference + " and " + labels.distorted;
+  const std::string why =
+      ": its arithmetic broke down on this geometry (degenerate, or extreme coordinates), so no "
+      "value is given";
   for (const Scalar& s : result.scalars)
-    if (std::isnan(s.value)) throw Error(info.id + " returned NaN for '" + s.name + "'");
+    if (std::isnan(s.value)) throw Error(info.id + " returned NaN for '" + s.name + "'" + on + why);
   for (const VertexMap& map : result.maps)
     for (std::size_t v = 0; v < map.values.size(); ++v)
       if (std::isnan(map.values[v]))
-        throw Error(info.id + " returned NaN in its map '" + map.name + "' (at vertex " + std::to_string(v) + ")");
+        throw Error(info.id + " returned NaN in its map '" + map.name + "' (at vertex " + std::to_string(v) + ")" + on +
+                    why);
   const double headline = result.headline().value;
   if (std::isinf(headline) && headline != info.best && headline != info.worst)
     throw Error(info.id + " returned an infinite value (" + format_number(headline) + ")");
@@ -149,7 +155,7 @@ MetricResult run_metric(const Metric& metric, const Mesh& reference, const Mesh&
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.metric.empty()) result.metric = metric.info().id;
   if (result.scalars.empty()) throw Error(metric.info().id + " returned no value");
-  check_values(metric.info(), result);
+  check_values(metric.info(), result, labels);
   return result;
 }
 

@@ -3,7 +3,7 @@
 # laplacian and taubin filters, which 3DWPM2 also uses (smoothing); the flat surface
 # graph, the sphere-clipped neighbourhood walk and the normal-cycle curvature tensor of
 # MSDM and MSDM2 (curvature).
-add_library(meshqa_geometry STATIC geometry.cpp)
+add_library(meshqa_geometry STATIC geometry.cpp unit_scale.cpp)
 add_library(meshqa_smoothing STATIC smoothing.cpp)
 add_library(meshqa_curvature STATIC surface_graph.cpp curvature.cpp)
 foreach(lib meshqa_geometry meshqa_smoothing meshqa_curvature)

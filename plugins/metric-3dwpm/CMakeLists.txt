@@ -4,4 +4,4 @@ target_link_libraries(meshqa_3dwpm PUBLIC meshqa::core TBB::tbb PRIVATE meshqa_s
 meshqa_set_warnings(meshqa_3dwpm)
 meshqa_use_pch(meshqa_3dwpm)
 
-meshqa_add_plugin(meshqa_plugin_3dwpm SOURCES plugin.cpp LIBRARIES meshqa_3dwpm)
+meshqa_add_plugin(meshqa_plugin_3dwpm SOURCES plugin.cpp LIBRARIES meshqa_3dwpm meshqa_geometry)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "meshqa/sdk.h"
+#include "unit_scale.h"
 #include "wpm.h"
 
 namespace meshqa {
@@ -122,7 +123,7 @@ std::shared_ptr<const Metric> wpm1() {
       .with_help("Ring sizes 1..scales whose dihedral-angle variances are averaged.");
   return make_metric(wpm_info("3dwpm1", "3DWPM1", "dihedral angles", std::string(kCommonHelp) + kDihedralHelp,
                               " Dihedral-angle roughness: ibid.", 2.2),
-                     p, run_as(RoughnessKind::Dihedral, "3dwpm1"));
+                     p, scale_free(run_as(RoughnessKind::Dihedral, "3dwpm1")));
 }
 
 std::shared_ptr<const Metric> wpm2() {
@@ -143,7 +144,7 @@ std::shared_ptr<const Metric> wpm2() {
                               " Smoothing roughness: E. Drelie Gelasca, T. Ebrahimi, M. Corsini, M. Barni: Objective "
                               "evaluation of the perceptual quality of 3D watermarking, ICIP 2005.",
                               1.0),
-                     p, run_as(RoughnessKind::Smoothing, "3dwpm2"));
+                     p, scale_free(run_as(RoughnessKind::Smoothing, "3dwpm2")));
 }
 
 }  // namespace

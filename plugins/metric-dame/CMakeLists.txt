@@ -4,4 +4,4 @@ target_link_libraries(meshqa_dame PUBLIC meshqa::core TBB::tbb PRIVATE meshqa_ge
 meshqa_set_warnings(meshqa_dame)
 meshqa_use_pch(meshqa_dame)
 
-meshqa_add_plugin(meshqa_plugin_dame SOURCES plugin.cpp LIBRARIES meshqa_dame)
+meshqa_add_plugin(meshqa_plugin_dame SOURCES plugin.cpp LIBRARIES meshqa_dame meshqa_geometry)

@@ -4,6 +4,7 @@
 
 #include "dame.h"
 #include "meshqa/sdk.h"
+#include "unit_scale.h"
 
 namespace meshqa {
 namespace {
@@ -101,7 +102,7 @@ std::shared_ptr<const Metric> dame_metric() {
       .with_help(
           "Rays per face over its front hemisphere for the visibility weight. More: smoother weights, "
           "slower.");
-  return make_metric(i, p, dame);
+  return make_metric(i, p, scale_free(dame));
 }
 
 }  // namespace

@@ -4,4 +4,4 @@ target_link_libraries(meshqa_fmpd PUBLIC meshqa::core TBB::tbb PRIVATE meshqa_ge
 meshqa_set_warnings(meshqa_fmpd)
 meshqa_use_pch(meshqa_fmpd)
 
-meshqa_add_plugin(meshqa_plugin_fmpd SOURCES plugin.cpp LIBRARIES meshqa_fmpd)
+meshqa_add_plugin(meshqa_plugin_fmpd SOURCES plugin.cpp LIBRARIES meshqa_fmpd meshqa_geometry)

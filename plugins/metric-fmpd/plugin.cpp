@@ -5,6 +5,7 @@
 #include "fmpd.h"
 #include "meshqa/mesh_check.h"
 #include "meshqa/sdk.h"
+#include "unit_scale.h"
 
 namespace meshqa {
 namespace {
@@ -89,7 +90,7 @@ std::shared_ptr<const Metric> fmpd_metric() {
   p.bind("clamp", &FmpdParams::clamp)
       .with_label("Clip to [0, 1]")
       .with_help("Clip FMPD to 1 as the authors do; false: report c |GR_ref - GR_dist| unclipped.");
-  return make_metric(i, p, fmpd);
+  return make_metric(i, p, scale_free(fmpd));
 }
 
 }  // namespace

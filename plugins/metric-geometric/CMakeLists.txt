@@ -4,4 +4,4 @@ target_link_libraries(meshqa_geometric PUBLIC meshqa::core TBB::tbb)
 meshqa_set_warnings(meshqa_geometric)
 meshqa_use_pch(meshqa_geometric)
 
-meshqa_add_plugin(meshqa_plugin_geometric SOURCES plugin.cpp LIBRARIES meshqa_geometric)
+meshqa_add_plugin(meshqa_plugin_geometric SOURCES plugin.cpp LIBRARIES meshqa_geometric meshqa_geometry)

@@ -5,6 +5,7 @@
 
 #include "geometric_distance.h"
 #include "meshqa/sdk.h"
+#include "unit_scale.h"
 
 namespace meshqa {
 namespace {
@@ -98,9 +99,10 @@ std::shared_ptr<const Metric> hausdorff_metric() {
   p.bind("seed", &SurfaceDistanceParams::seed)
       .with_label("Random seed")
       .with_help("Seed of the face sampling; the same seed gives the same numbers.");
-  return make_metric(i, p, [](const Mesh& ref, const Mesh& dist, const SurfaceDistanceParams& q, Progress& progress) {
-    return hausdorff_result(surface_distance(ref, dist, q, progress));
-  });
+  return make_metric(
+      i, p, scale_lengths([](const Mesh& ref, const Mesh& dist, const SurfaceDistanceParams& q, Progress& progress) {
+        return hausdorff_result(surface_distance(ref, dist, q, progress));
+      }));
 }
 
 std::shared_ptr<const Metric> rms_metric() {
@@ -110,9 +112,10 @@ std::shared_ptr<const Metric> rms_metric() {
                                kRmsHelp);
   i.requirements = {Requirement::SameVertexCount, Requirement::FiniteCoordinates};
   i.cost = 0.01;  // s per million vertices: meshqa bench, armadillo.off, 2 cores
-  return make_metric(i, ParamBinding<NoParams>(), [](const Mesh& ref, const Mesh& dist, NoParams, Progress& progress) {
-    return rms_result(vertex_displacement(ref, dist, progress));
-  });
+  return make_metric(i, ParamBinding<NoParams>(),
+                     scale_lengths([](const Mesh& ref, const Mesh& dist, NoParams, Progress& progress) {
+                       return rms_result(vertex_displacement(ref, dist, progress));
+                     }));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "gl.h"
 #include "meshqa/sdk.h"
+#include "unit_scale.h"
 
 namespace meshqa {
 namespace {
@@ -87,7 +88,16 @@ std::shared_ptr<const Metric> gl_metric(const char* id, const char* name, double
   return make_metric(i, p,
                      [id = std::string(id), alpha](const Mesh& ref, const Mesh& dist, GlParams q, Progress& progress) {
                        q.alpha = alpha;
-                       return gl(id, ref, dist, q, progress);
+                       // GL is a length: it scales with the meshes.
+                       const UnitScale unit(ref, dist);
+                       MetricResult result = gl(id, unit.reference(), unit.distorted(), q, progress);
+                       if (!unit.rescaled()) return result;
+                       for (Scalar& s : result.scalars)
+                         if (s.name != "alpha") s.value *= unit.factor();
+                       for (VertexMap& m : result.maps)
+                         for (double& v : m.values) v *= unit.factor();
+                       unit.note(result);
+                       return result;
                      });
 }
 

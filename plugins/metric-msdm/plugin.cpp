@@ -2,6 +2,7 @@
 // Plugin module: Lavoué et al.'s MSDM (2006) as the `msdm` metric.
 #include "meshqa/sdk.h"
 #include "msdm.h"
+#include "unit_scale.h"
 
 namespace meshqa {
 namespace {
@@ -89,7 +90,7 @@ std::shared_ptr<const Metric> msdm_metric() {
       .with_range(1e-5, 0.5)
       .with_unit("x maxdim")
       .with_help("Width of the Gaussian weights, as a fraction of the reference's largest side.");
-  return make_metric(i, p, msdm);
+  return make_metric(i, p, scale_free(msdm));
 }
 
 }  // namespace

@@ -483,9 +483,20 @@ DirectionResult one_direction(const Mesh& walked, const SurfaceGraph& walked_gra
   progress.set_stage("local statistics", span.at(0.2), span.at(1));
   DirectionResult out;
   out.local = local_scores({walked_graph, matching, fields, window_radii}, progress);
+  // An isolated vertex (no edge) is no part of the surface: its window holds only
+  // itself and it would score the curvature it lacks, so that a mesh compared with
+  // itself scored above 0. It scores 0 and is left out of the pooling.
   double sum_cubes = 0;
-  for (double l : out.local) sum_cubes += l * l * l;
-  out.value = std::cbrt(sum_cubes / static_cast<double>(out.local.size()));
+  std::size_t pooled = 0;
+  for (std::uint32_t v = 0; v < out.local.size(); ++v) {
+    if (walked_graph.first[v] == walked_graph.first[v + 1]) {
+      out.local[v] = 0;
+      continue;
+    }
+    sum_cubes += out.local[v] * out.local[v] * out.local[v];
+    ++pooled;
+  }
+  out.value = pooled == 0 ? 0.0 : std::cbrt(sum_cubes / static_cast<double>(pooled));
   out.local = to_mesh_order(walked_graph, out.local);
   return out;
 }

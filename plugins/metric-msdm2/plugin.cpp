@@ -2,6 +2,7 @@
 // Plugin module: Lavoué's multiscale MSDM2 as the `msdm2` metric.
 #include "meshqa/sdk.h"
 #include "msdm2.h"
+#include "unit_scale.h"
 
 namespace meshqa {
 namespace {
@@ -135,7 +136,7 @@ std::shared_ptr<const Metric> msdm2_metric() {
       .with_label("Scales")
       .with_range(1, 10)
       .with_help("Number of scales; scale i uses curvature radius (0.002 + 0.001 i) * maxdim.");
-  return make_metric(i, p, msdm2);
+  return make_metric(i, p, scale_free(msdm2));
 }
 
 }  // namespace
