@@ -11,10 +11,12 @@
 #include "meshqa/error.h"
 #include "meshqa/experiment.h"
 #include "meshqa/heap.h"
+#include "terminal.h"
 
 int main(int argc, char** argv) {
   meshqa::prepare_heap();
   QCoreApplication app(argc, argv);  // for the executable's location (plugin search)
+  meshqa::cli::install_signal_handlers();
   std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty()) {
     std::fputs(meshqa::cli::overview_help().c_str(), stderr);

@@ -4,31 +4,47 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 
+#include "meshqa/io.h"
+
 namespace meshqa::cli {
 namespace {
 
-Progress* g_interruptible = nullptr;
+std::atomic<Progress*> g_interruptible{nullptr};
+volatile std::sig_atomic_t g_interrupted = 0;
 
-extern "C" void on_interrupt(int) {
-  if (g_interruptible) g_interruptible->request_cancel();
-  std::signal(SIGINT, SIG_DFL);
+// A save in progress is abandoned (its temporary deleted, the target as it was) and
+// the process ends by the signal. Otherwise the first Ctrl+C during a job asks it
+// to cancel, and any other ends the process at once.
+extern "C" void on_signal(int signal) {
+  const bool saving = abandon_temporary_files();
+  Progress* job = g_interruptible.load();
+  if (signal == SIGINT && !saving && job && g_interrupted == 0) {
+    g_interrupted = 1;
+    job->request_cancel();
+    return;
+  }
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
 }
 
 }  // namespace
 
-void install_interrupt_handler(Progress& progress) {
-  g_interruptible = &progress;
-  std::signal(SIGINT, on_interrupt);
+void install_signal_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
 }
 
-void remove_interrupt_handler() {
-  std::signal(SIGINT, SIG_DFL);
-  g_interruptible = nullptr;
+void install_interrupt_handler(Progress& progress) {
+  g_interrupted = 0;
+  g_interruptible.store(&progress);
 }
+
+void remove_interrupt_handler() { g_interruptible.store(nullptr); }
 
 ProgressBar::ProgressBar(bool quiet)
     : enabled_(!quiet && isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}

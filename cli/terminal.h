@@ -26,8 +26,11 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
 };
 
-// Ctrl+C asks `progress` to cancel (algorithms stop at their next check, files
-// are not left half-written); a second Ctrl+C ends the process at once.
+// For the whole process: SIGINT and SIGTERM during a save delete its temporary
+// file (the target keeps its content) and end the process by the signal.
+void install_signal_handlers();
+// While a job runs, Ctrl+C asks `progress` to cancel (algorithms stop at their next
+// check, files are not left half-written); a second Ctrl+C ends the process.
 void install_interrupt_handler(Progress& progress);
 void remove_interrupt_handler();
 

@@ -3,6 +3,7 @@
 // of malformed input (each must name the file and the specific problem), and the
 // atomic save.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -834,6 +835,30 @@ TEST_F(MeshIo, OverwriteReplacesFileAndLeavesNoTemporary) {
   write_mesh(octahedron(), file);
   EXPECT_TRUE(same_connectivity(read_mesh(file), octahedron()));
   EXPECT_EQ(directory_entries(), std::vector<std::string>{"m.obj"});
+}
+
+// A process id that no process has now: the largest that /proc does not list.
+long dead_pid() {
+  for (long pid = 4194303; pid > 1000; --pid)
+    if (!fs::exists("/proc/" + std::to_string(pid))) return pid;
+  return -1;
+}
+
+TEST_F(MeshIo, TemporariesOfKilledSavesAreRemovedByTheNextSave) {
+  const long dead = dead_pid();
+  ASSERT_GT(dead, 0);
+  const std::string killed = "m.off.tmp-" + std::to_string(dead) + "-1a2b";
+  const std::string running = "m.off.tmp-" + std::to_string(::getpid()) + "-3c4d";  // a save of this process
+  for (const std::string& name :
+       {killed, running, std::string("m.off.tmp-notes"), std::string("n.off.tmp-") + std::to_string(dead) + "-5e"})
+    write(name, "partial");
+  write_mesh(octahedron(), path("m.off"));
+  std::vector<std::string> left = directory_entries();
+  std::vector<std::string> expected = {"m.off", running, "m.off.tmp-notes",
+                                       "n.off.tmp-" + std::to_string(dead) + "-5e"};
+  std::sort(left.begin(), left.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(left, expected);
 }
 
 TEST_F(MeshIo, StlRefusesPolygons) {

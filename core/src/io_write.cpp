@@ -9,6 +9,7 @@
 // byte by byte in little-endian order, so the output does not depend on the host.
 // STL is the one lossy format: it stores float32 coordinates and triangles only.
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -17,10 +18,13 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <optional>
 #include <random>
+#include <string_view>
 #include <system_error>
 
 #if defined(__unix__) || defined(__APPLE__)
+#include <signal.h>
 #include <unistd.h>
 #endif
 
@@ -343,10 +347,65 @@ fs::path real_target(const fs::path& file) {
   detail::fail(file, "cannot write: too many levels of symbolic links");
 }
 
+// "bunny.off.tmp-1234-9f3e…" is a temporary of bunny.off written by process 1234.
+std::optional<long> temporary_owner(const std::string& name, const std::string& target_name) {
+  const std::string prefix = target_name + ".tmp-";
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  const std::string_view rest = std::string_view(name).substr(prefix.size());
+  long pid = 0;
+  const auto [end, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
+  if (ec != std::errc() || end == rest.data() || end == rest.data() + rest.size() || *end != '-') return std::nullopt;
+  return pid;
+}
+
+// Removes the temporaries of earlier saves of this target whose process has ended
+// (killed before it could clean up): they are this program's own leftovers.
+void remove_stale_temporaries(const fs::path& target) {
+#if defined(__unix__) || defined(__APPLE__)
+  std::error_code ec;
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string target_name = target.filename().string();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const auto owner = temporary_owner(it->path().filename().string(), target_name);
+    if (!owner || *owner <= 0 || *owner == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(*owner), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    std::error_code ignored;
+    fs::remove(it->path(), ignored);
+  }
+#else
+  (void)target;
+#endif
+}
+
+// The temporaries being written, where a signal handler can find them. Fixed slots
+// and plain char arrays: the handler may only read memory and call unlink().
+constexpr std::size_t kPendingSlots = 32;
+constexpr std::size_t kPendingPath = 4096;
+std::atomic<int> g_pending_state[kPendingSlots];  // 0 free, 1 being filled, 2 holds a path
+char g_pending_path[kPendingSlots][kPendingPath];
+
+int register_pending(const fs::path& path) {
+  const std::string text = path.string();
+  if (text.size() >= kPendingPath) return -1;
+  for (std::size_t i = 0; i < kPendingSlots; ++i) {
+    int expected = 0;
+    if (!g_pending_state[i].compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(g_pending_path[i], text.c_str(), text.size() + 1);
+    g_pending_state[i].store(2);
+    return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void unregister_pending(int slot) {
+  if (slot >= 0) g_pending_state[slot].store(0);
+}
+
 // The temporary file, removed unless it was renamed over the target.
 class TemporaryFile {
  public:
   explicit TemporaryFile(const fs::path& file) : file_(file), target_(real_target(file)) {
+    remove_stale_temporaries(target_);
     for (int attempt = 0; attempt < 8 && !stream_; ++attempt) {
       path_ = target_;
       path_ += random_suffix();
@@ -354,6 +413,7 @@ class TemporaryFile {
       if (!stream_ && errno != EEXIST) break;
     }
     if (!stream_) detail::fail(file_, "cannot write: " + system_error_text());
+    slot_ = register_pending(path_);
     // A file replaced keeps its permissions: a private 0600 file must not come
     // back readable by everyone.
     std::error_code ec;
@@ -368,6 +428,7 @@ class TemporaryFile {
       std::error_code ignored;
       fs::remove(path_, ignored);
     }
+    unregister_pending(slot_);
   }
 
   void write(const std::string& bytes) {
@@ -387,6 +448,8 @@ class TemporaryFile {
     fs::rename(path_, target_, ec);
     if (ec) detail::fail(file_, "cannot write: " + ec.message());
     committed_ = true;
+    unregister_pending(slot_);
+    slot_ = -1;
   }
 
  private:
@@ -395,9 +458,22 @@ class TemporaryFile {
   fs::path path_;
   std::FILE* stream_ = nullptr;
   bool committed_ = false;
+  int slot_ = -1;  // in the pending table
 };
 
 }  // namespace
+
+bool abandon_temporary_files() noexcept {
+  bool any = false;
+  for (std::size_t i = 0; i < kPendingSlots; ++i) {
+    if (g_pending_state[i].load() != 2) continue;
+#if defined(__unix__) || defined(__APPLE__)
+    ::unlink(g_pending_path[i]);
+#endif
+    any = true;
+  }
+  return any;
+}
 
 void write_file_atomically(const fs::path& file, const std::string& bytes) {
   TemporaryFile temporary(file);

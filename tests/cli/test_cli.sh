@@ -158,5 +158,27 @@ PY
 expect_ok correlate-json "$meshqa" correlate "$work/sweep/results.csv" "$work/mos.csv" --json
 /usr/bin/python3 -c 'import json,sys; rows=json.load(open(sys.argv[1])); sys.exit(0 if rows and "plcc_low" in rows[0] else 1)' "$work/out" && pass || fail "correlate --json"
 
+# SIGTERM while a large mesh is being saved: the temporary is deleted, the process
+# ends by the signal, and no half-written target appears. (When the save is done
+# before the signal lands, it must be complete instead.)
+"$meshqa" filter subdivide "$data/armadillo.off" --iterations 2 -o "$work/big.off" --quiet 2>"$work/err" &
+saver=$!
+for _ in $(seq 1 3000); do
+  compgen -G "$work/big.off.tmp-*" >/dev/null && break
+  kill -0 "$saver" 2>/dev/null || break
+  sleep 0.005
+done
+kill -TERM "$saver" 2>/dev/null
+wait "$saver"
+status=$?
+if compgen -G "$work/big.off.tmp-*" >/dev/null; then
+  fail "SIGTERM during a save left a temporary file"
+elif [ "$status" -eq 0 ]; then
+  "$meshqa" info "$work/big.off" >/dev/null 2>&1 && pass || fail "a save that finished wrote a broken file"
+else
+  [ "$status" -eq 143 ] && [ ! -e "$work/big.off" ] && pass ||
+    fail "SIGTERM during a save: exit $status, target exists: $([ -e "$work/big.off" ] && echo yes || echo no)"
+fi
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -114,7 +114,9 @@ struct WriteOptions {
 
 // Writes atomically: the data goes to a temporary file beside the target, which is
 // renamed over the target only once everything has been written and flushed. On
-// failure the previous file, if any, is untouched. Text formats write each double
+// failure the previous file, if any, is untouched. The mode of a replaced file is
+// kept, a symlink is written through to its target, and temporaries that an
+// earlier save of the same target left behind (its process was killed) are removed. Text formats write each double
 // as the shortest text that reads back as the same double, so nothing is lost.
 MESHQA_CORE_EXPORT void write_mesh(const Mesh& mesh, const std::filesystem::path& file,
                                    const WriteOptions& options = {});
@@ -123,6 +125,11 @@ MESHQA_CORE_EXPORT void write_mesh(const Mesh& mesh, const std::filesystem::path
 // other formats an estimate from the file's size. For planning work, not for
 // trusting: a file is only checked when it is read.
 MESHQA_CORE_EXPORT std::size_t estimated_vertex_count(const std::filesystem::path& file);
+
+// Deletes the temporary files of the saves in progress, for a signal handler that is
+// about to end the process (only async-signal-safe calls); true when there was one.
+// The targets keep their previous content.
+MESHQA_CORE_EXPORT bool abandon_temporary_files() noexcept;
 
 // Writes bytes to a file the same atomic way (temporary file, flushed, renamed).
 MESHQA_CORE_EXPORT void write_file_atomically(const std::filesystem::path& file, const std::string& bytes);
