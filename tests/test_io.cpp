@@ -3,6 +3,7 @@
 // of malformed input (each must name the file and the specific problem), and the
 // atomic save.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -835,6 +836,28 @@ TEST_F(MeshIo, OverwriteReplacesFileAndLeavesNoTemporary) {
   write_mesh(octahedron(), file);
   EXPECT_TRUE(same_connectivity(read_mesh(file), octahedron()));
   EXPECT_EQ(directory_entries(), std::vector<std::string>{"m.obj"});
+}
+
+long peak_rss_kb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+TEST_F(MeshIo, HugeSparseFilesAreRefusedFromTheirStart) {
+  // 1 GiB of holes each: a reader that read them whole first would take 1 GiB.
+  const long before = peak_rss_kb();
+  const fs::path ply = path("holes.ply");
+  const fs::path obj = path("holes.obj");
+  const fs::path off = write("holes.off", "OFF\n300000000 1 0\n");
+  for (const fs::path& file : {ply, obj, off}) {
+    std::ofstream(file, std::ios::app).close();
+    fs::resize_file(file, std::uintmax_t{1} << 30);
+  }
+  expect_read_error(ply, "bad magic: expected 'ply' on the first line");
+  expect_read_error(obj, "not a text file: a NUL byte at offset 0");
+  expect_read_error(off, "not a text file: a NUL byte at offset 18");
+  EXPECT_LT(peak_rss_kb() - before, 100 * 1024) << "KiB more at peak";
 }
 
 // A process id that no process has now: the largest that /proc does not list.

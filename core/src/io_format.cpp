@@ -77,6 +77,51 @@ std::string_view first_token(std::string_view data) {
   return tokens.next();
 }
 
+constexpr std::size_t kHeadBytes = 64 * 1024;
+
+std::uint64_t stl_triangle_count(std::string_view head) {
+  std::uint64_t count = 0;
+  for (int i = 3; i >= 0; --i) count = (count << 8) | static_cast<unsigned char>(head[80 + i]);
+  return count;
+}
+
+// The offset of a NUL byte in what must be text, if any.
+void check_text(std::string_view text, const fs::path& file) {
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string_view::npos)
+    fail(file, "not a text file: a NUL byte at offset " + std::to_string(nul) + " (binary data, or a sparse file)");
+}
+
+// What the readers would refuse at the start anyway, decided from the first bytes
+// and the size: a file that is no mesh is not read whole first.
+void check_start(std::string_view head, std::uintmax_t size, const fs::path& file) {
+  const bool binary_stl = size >= 84 && head.size() >= 84 && 84 + 50 * stl_triangle_count(head) == size;
+  if (starts_with(head, kUtf8Bom) && !binary_stl) head.remove_prefix(kUtf8Bom.size());
+  if (head.size() > 3 && starts_with(head, "ply") && (head[3] == '\n' || head[3] == '\r')) {
+    check_text(head.substr(0, head.find("end_header")), file);
+    return;
+  }
+  if (binary_stl) return;
+  const std::string ext = lower_extension(file);
+  const bool off = is_off_keyword(first_token(head));
+  // A binary STL header may start with "solid" too; its count word has NUL bytes.
+  const bool ascii_stl = iequals(Tokenizer(head.substr(0, 4096), false).next(), "solid") &&
+                         head.substr(0, 512).find('\0') == std::string_view::npos;
+  if (off || ascii_stl || ext == ".obj") {
+    check_text(head, file);
+    return;
+  }
+  if (ext == ".off") fail(file, "bad magic: expected 'OFF' at the start of the file, got " + quote(first_token(head)));
+  if (ext == ".ply") fail(file, "bad magic: expected 'ply' on the first line");
+  if (ext == ".stl" && head.size() >= 84) {
+    const std::uint64_t triangles = stl_triangle_count(head);
+    const std::uint64_t expected = 84 + 50 * triangles;
+    fail(file, std::string(size < expected ? "truncated" : "bad header") + ": header claims " +
+                   std::to_string(triangles) + " triangles (" + std::to_string(expected) + " bytes) but the file has " +
+                   (size < expected ? "only " : "") + std::to_string(size) + " bytes");
+  }
+}
+
 }  // namespace
 
 void fail(const fs::path& file, const std::string& problem) { throw FileError(file, problem); }
@@ -96,11 +141,19 @@ std::string read_whole_file(const fs::path& file) {
   if (size == 0) fail(file, "empty file");
   if (size > std::numeric_limits<std::size_t>::max() / 2) fail(file, "cannot read: the file is too large");
 
-  std::string data(static_cast<std::size_t>(size), '\0');
-  const std::size_t got = std::fread(data.data(), 1, data.size(), stream.get());
+  // The start first: a huge (or sparse) file that is no mesh is refused before the
+  // rest is read into memory.
+  std::string data(static_cast<std::size_t>(std::min<std::uintmax_t>(size, kHeadBytes)), '\0');
+  std::size_t got = std::fread(data.data(), 1, data.size(), stream.get());
   if (std::ferror(stream.get())) fail(file, "cannot read: " + std::generic_category().message(errno));
+  if (got == 0) fail(file, "empty file");
+  check_start(std::string_view(data).substr(0, got), size, file);
+  if (got == data.size() && size > data.size()) {
+    data.resize(static_cast<std::size_t>(size));
+    got += std::fread(data.data() + got, 1, data.size() - got, stream.get());
+    if (std::ferror(stream.get())) fail(file, "cannot read: " + std::generic_category().message(errno));
+  }
   data.resize(got);  // the file may have shrunk since it was measured
-  if (data.empty()) fail(file, "empty file");
   return data;
 }
 
