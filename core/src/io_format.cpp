@@ -77,7 +77,7 @@ std::string_view first_token(std::string_view data) {
   return tokens.next();
 }
 
-constexpr std::size_t kHeadBytes = 64 * 1024;
+constexpr std::size_t kHeadBytes = std::size_t{64} * 1024;
 
 std::uint64_t stl_triangle_count(std::string_view head) {
   std::uint64_t count = 0;
