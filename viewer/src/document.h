@@ -23,7 +23,8 @@ namespace meshqa::viewer {
 struct Version {
   MeshPtr mesh;
   std::shared_ptr<const RenderData> render;
-  QString label;  // how it was made: "loaded", "laplacian factor=0.3 iterations=10"
+  QString label;         // how it was made: "loaded", "laplacian factor=0.3 iterations=10"
+  QString load_changes;  // what loading repaired or did not keep; empty when read as it is
   std::size_t vertices = 0;
   std::size_t faces = 0;
   int serial = 0;  // unique over the document, for caches and tests

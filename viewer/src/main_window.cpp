@@ -384,6 +384,7 @@ void MainWindow::open_files(const QStringList& paths) {
               continue;
             }
             log(tr("Opened %1: %L2 vertices, %L3 faces").arg(l.path).arg(l.version.vertices).arg(l.version.faces));
+            if (!l.version.load_changes.isEmpty()) log(tr("%1: %2").arg(l.path, l.version.load_changes));
             add_loaded_model(model_name(l.path), l.path, std::move(l.version));
             opened << QFileInfo(l.path).absoluteFilePath();
           }
@@ -394,7 +395,11 @@ void MainWindow::open_files(const QStringList& paths) {
 }
 
 Version MainWindow::loaded_version(const QString& path) {
-  return make_version(load_mesh(path.toStdString()), tr("loaded"));
+  std::string changes;
+  MeshPtr mesh = load_mesh(path.toStdString(), changes);
+  Version version = make_version(std::move(mesh), tr("loaded"));
+  version.load_changes = QString::fromStdString(changes);
+  return version;
 }
 
 int MainWindow::add_loaded_model(const QString& name, const QString& path, Version version) {

@@ -76,14 +76,17 @@ void ModelsPanel::rebuild() {
     auto* top = new QTreeWidgetItem(tree_, {m.name});
     top->setData(0, kModelRole, m.id);
     top->setData(0, kVersionRole, -1);
-    top->setToolTip(0, m.path);
+    const QString& changes = m.versions.front().load_changes;
+    top->setToolTip(0, changes.isEmpty() ? m.path : tr("%1\nOn load: %2").arg(m.path, changes));
     for (std::size_t v = 0; v < m.versions.size(); ++v) {
       const Version& version = m.versions[v];
       auto* item = new QTreeWidgetItem(top, {QStringLiteral("v%1 %2").arg(v).arg(version.label),
                                              QString::number(version.vertices), QString::number(version.faces)});
       item->setData(0, kModelRole, m.id);
       item->setData(0, kVersionRole, static_cast<int>(v));
-      item->setToolTip(0, item->text(0));
+      item->setToolTip(0, version.load_changes.isEmpty()
+                              ? item->text(0)
+                              : tr("%1\nOn load: %2").arg(item->text(0), version.load_changes));
       if (static_cast<int>(v) == m.current) {
         QFont bold = item->font(0);
         bold.setBold(true);

@@ -8,9 +8,19 @@
 namespace meshqa::viewer {
 
 MeshPtr load_mesh(const std::string& path) {
+  std::string ignored;
+  return load_mesh(path, ignored);
+}
+
+MeshPtr load_mesh(const std::string& path, std::string& changes, bool strict) {
   ReadOptions options;
   options.require_triangles = false;
-  return std::make_shared<const Mesh>(meshqa::read_mesh(path, options));
+  options.strict = strict;
+  LoadReport report;
+  options.report = &report;
+  auto mesh = std::make_shared<const Mesh>(meshqa::read_mesh(path, options));
+  changes = report.summary();
+  return mesh;
 }
 
 MeshPtr apply_filter(const Filter& filter, const Mesh& input, const ParamValues& params, Progress& progress) {

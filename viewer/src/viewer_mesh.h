@@ -23,6 +23,9 @@ using MeshPtr = std::shared_ptr<const Mesh>;
 // Reads a mesh file; polygons are accepted (they are drawn fanned, and plugins that
 // need triangles say so). Throws meshqa::FileError.
 MeshPtr load_mesh(const std::string& path);
+// The same, saying in `changes` what loading repaired or did not keep ("" when the
+// file was read as it is); strict refuses a file that needs repair.
+MeshPtr load_mesh(const std::string& path, std::string& changes, bool strict = false);
 
 // Runs a filter through the core's run_filter (requirements checked first).
 MeshPtr apply_filter(const Filter& filter, const Mesh& input, const ParamValues& params, Progress& progress);

@@ -413,6 +413,19 @@ class ViewerGui : public QObject {
     QCOMPARE(doc().models().size(), std::size_t(1));
   }
 
+  void repairs_on_load_are_logged_and_kept_with_the_model() {
+    // Two triangles touching at one vertex: loaded with that vertex duplicated.
+    const QString bowtie =
+        write_file("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
+    QVERIFY(!bowtie.isEmpty());
+    window_->open_files({bowtie});
+    QTRY_VERIFY_WITH_TIMEOUT(doc().models().size() == 1 && window_->jobs().running_count() == 0, kLongWaitMs);
+    QVERIFY(log_contains("duplicated 1 non-manifold vertex"));
+    const Version& version = doc().models().front().versions.front();
+    QCOMPARE(version.vertices, std::size_t(6));
+    QVERIFY(version.load_changes.contains("duplicated 1 non-manifold vertex"));
+  }
+
   void session_rebuilds_the_history() {
     open_and_smooth();
     window_->action("layout-pair")->trigger();
