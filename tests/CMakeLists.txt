@@ -58,7 +58,8 @@ add_dependencies(test_registry meshqa_plugin_laplacian meshqa_plugin_3drwpsnr me
 
 # End to end: the CLI on the bundled sample meshes.
 add_test(NAME cli_end_to_end
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh" "$<TARGET_FILE:meshqa>" "${MESHQA_TEST_DATA_DIR}")
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh" "$<TARGET_FILE:meshqa>" "${MESHQA_TEST_DATA_DIR}"
+    "${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins/faulty")
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
 
 # Files as exporters write them: repaired and reported on load, or refused.

@@ -47,9 +47,13 @@ TEST(Registry, ReportsFilesThatAreNotPlugins) {
   ASSERT_TRUE(junk.open(QIODevice::WriteOnly));
   junk.write("this is not a shared library");
   junk.close();
+  QFile empty(dir.filePath("libempty.so"));
+  ASSERT_TRUE(empty.open(QIODevice::WriteOnly));
+  empty.close();
   PluginRegistry registry;
   registry.load_directory(dir.path().toStdString());
-  EXPECT_TRUE(mentions(registry.problems(), "libjunk.so", "not a Qt plugin"));
+  EXPECT_TRUE(mentions(registry.problems(), "libjunk.so", "not a shared library (no ELF header)"));
+  EXPECT_TRUE(mentions(registry.problems(), "libempty.so", "an empty file (0 bytes), not a plugin"));
 }
 
 TEST(Registry, SameDirectoryTwiceLoadsOnceAndDuplicateIdsAreReported) {

@@ -143,7 +143,13 @@ Mesh run_filter(const Filter& filter, const Mesh& input, const ParamValues& para
                 const std::string& label) {
   if (auto reason = unmet_requirement(filter.info(), input, label))
     throw PreconditionError(filter.info().id + ": " + *reason);
-  return filter.apply(input, params, progress);
+  try {
+    return filter.apply(input, params, progress);
+  } catch (const std::exception&) {
+    throw;
+  } catch (...) {
+    throw Error(filter.info().id + " threw something that is not a std::exception");
+  }
 }
 
 MetricResult run_metric(const Metric& metric, const Mesh& reference, const Mesh& distorted, const ParamValues& params,
@@ -151,7 +157,14 @@ MetricResult run_metric(const Metric& metric, const Mesh& reference, const Mesh&
   if (auto reason = unmet_requirement(metric.info(), reference, distorted, labels))
     throw PreconditionError(metric.info().id + ": " + *reason);
   auto start = std::chrono::steady_clock::now();
-  MetricResult result = metric.compute(reference, distorted, params, progress);
+  MetricResult result;
+  try {
+    result = metric.compute(reference, distorted, params, progress);
+  } catch (const std::exception&) {
+    throw;
+  } catch (...) {
+    throw Error(metric.info().id + " threw something that is not a std::exception");
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.metric.empty()) result.metric = metric.info().id;
   if (result.scalars.empty()) throw Error(metric.info().id + " returned no value");

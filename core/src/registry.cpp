@@ -3,6 +3,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -137,6 +138,20 @@ int interface_major(const QString& iid) {
   return ok ? major : -1;
 }
 
+// Why the file cannot be a shared library of this platform (ELF here), if it cannot.
+std::optional<std::string> not_a_shared_library(const std::string& file) {
+  QFile in(QString::fromStdString(file));
+  if (!in.open(QIODevice::ReadOnly)) return "cannot be read: " + in.errorString().toStdString();
+  if (in.size() == 0) return std::string("an empty file (0 bytes), not a plugin");
+#if defined(__linux__)
+  if (in.read(4) != QByteArray("\x7f"
+                               "ELF",
+                               4))
+    return std::string("not a shared library (no ELF header)");
+#endif
+  return std::nullopt;
+}
+
 std::string user_plugin_dir() {
   QString data = qEnvironmentVariable("XDG_DATA_HOME");
   if (data.isEmpty()) data = QDir::homePath() + "/.local/share";
@@ -194,6 +209,9 @@ bool PluginRegistry::load_file(const std::string& file) {
   const std::string canonical = QFileInfo(QString::fromStdString(file)).canonicalFilePath().toStdString();
   if (std::find(module_files_.begin(), module_files_.end(), canonical) != module_files_.end())
     return true;  // the same file found twice on the path
+  // Not handed to Qt unless it is a shared library at all: Qt's loader warns on its
+  // own channel about an empty or foreign file, on every command.
+  if (auto reason = not_a_shared_library(file)) return problem(*reason);
   // The metadata is read without running any of the module's code, so a module
   // built for another interface is refused before it can do harm.
   QPluginLoader reader(QString::fromStdString(file));

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end checks of the meshqa command on the bundled sample meshes.
-# usage: test_cli.sh MESHQA_EXECUTABLE DATA_DIR
+# usage: test_cli.sh MESHQA_EXECUTABLE DATA_DIR [FAULTY_PLUGIN_DIR]
 set -u
 meshqa=$1
 data=$2
+faulty=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -178,6 +179,24 @@ elif [ "$status" -eq 0 ]; then
 else
   [ "$status" -eq 143 ] && [ ! -e "$work/big.off" ] && pass ||
     fail "SIGTERM during a save: exit $status, target exists: $([ -e "$work/big.off" ] && echo yes || echo no)"
+fi
+
+# Plugins that misbehave are refused or contained by name; the others keep working.
+if [ -n "$faulty" ]; then
+  mkdir -p "$work/faulty"
+  cp "$faulty"/fixture_plugin_{unresolved,registration_throws,throws_int}.so "$work/faulty/"
+  export MESHQA_PLUGIN_PATH="$work/faulty"
+  expect_ok faulty-list "$meshqa" list
+  contains faulty-list "fixture-unresolved"
+  "$meshqa" compare "$bunny" "$bunny" --quiet >"$work/out" 2>"$work/err"
+  [ $? -eq 1 ] && pass || fail "compare with faulty plugins should exit 1"
+  contains faulty-compare "undefined symbol: meshqa_fixture_symbol_nobody_defines"
+  contains faulty-compare "fixture_plugin_registration_throws.so: failed while listing its plugins"
+  contains faulty-compare "fixture-throws_int  "
+  grep -E "^msdm2 +0 " "$work/out" >/dev/null && pass || fail "msdm2 must still run beside faulty plugins"
+  expect_error faulty-metric "fixture-throws_int threw something that is not a std::exception" \
+    "$meshqa" metric fixture-throws_int "$bunny" "$bunny"
+  unset MESHQA_PLUGIN_PATH
 fi
 
 echo "cli: $passes passed, $failures failed"
