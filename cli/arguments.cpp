@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <limits>
+#include <sstream>
 
 #include "meshqa/result.h"
 #include "terminal.h"
@@ -221,7 +222,12 @@ const std::vector<VerbDecl>& verbs() {
         {"shard", "", "K/N|slurm", "run the K-th of N balanced slices of the jobs (slurm: this array task's)"},
         {"slurm", "", "N", "write sbatch scripts for an N-task array and its merge, and print how to submit them"},
         {"cache", "", "DIR", "keep the cache in DIR instead of OUT/cache (shards may share one)"},
-        {"maps", "", "DIR", "save every result's per-vertex maps (PLY) into DIR"}}},
+        {"maps", "", "DIR", "save every result's per-vertex maps (PLY) into DIR"},
+        {"in-process", "", "", "run the jobs in this process (faster to start; a crashing plugin ends the sweep)"},
+        {"time-limit", "", "S", "stop a job that runs longer than S seconds; its rows fail with the reason"},
+        {"max-memory", "", "SIZE", "a job may use at most SIZE of memory (4G, 512M); past it, its rows fail"},
+        {"job", "", "K", "run only job K (1-based, in the spec's order) here: what each job's process runs"},
+        {"job-metrics", "", "LABEL,...", "with --job: only these metrics of the spec"}}},
       {"merge",
        "DIR|TABLE...",
        "join the outputs of sweep shards (a folder of shard folders too)",
@@ -340,6 +346,15 @@ std::string overview_help() {
       "Exit status: 0 on success, 1 on a failure (with a one-line reason on stderr),\n"
       "2 on a usage error, 130 when interrupted.\n";
   return text;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 }  // namespace meshqa::cli

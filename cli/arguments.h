@@ -81,4 +81,7 @@ std::string overview_help();
 // Text tables of the parameters, shared by `help` and `VERB --help`.
 std::string parameter_table(const ParamList& specs);
 
+// "a,b,,c" → {"a", "b", "c"}: the items of a comma-separated option.
+std::vector<std::string> split_list(const std::string& text);
+
 }  // namespace meshqa::cli

@@ -29,15 +29,6 @@ Mesh apply_filter(PluginRegistry& registry, const std::string& id, const Mesh& i
   return run_filter(*filter, input, resolve_parameters(filter->parameters(), &input, texts), progress);
 }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 std::string seconds_text(double s) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f", s);

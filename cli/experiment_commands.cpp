@@ -12,11 +12,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
 #include <tuple>
 
+#include "child_job.h"
 #include "commands.h"
 #include "meshqa/error.h"
 #include "meshqa/experiment.h"
@@ -143,6 +145,62 @@ int write_slurm_scripts(const Arguments& args, std::size_t tasks) {
   return 0;
 }
 
+// `--job K`: job K (1-based, in the spec's order) alone, in this process, its tables
+// written to the output folder: what an isolated sweep runs in each child process.
+// With --job-metrics, only the metrics of those labels.
+int run_one_job(const ExperimentSpec& spec, const PluginRegistry& registry, SweepOptions options, std::size_t number,
+                const std::optional<std::string>& metrics) {
+  ExperimentSpec only = spec;
+  if (metrics) {
+    const std::vector<std::string> labels = split_list(*metrics);
+    only.metrics.clear();
+    for (const MetricSpec& m : spec.metrics)
+      if (std::find(labels.begin(), labels.end(), m.label) != labels.end()) only.metrics.push_back(m);
+  }
+  const SweepPlan plan = plan_sweep(only, registry);
+  if (number > plan.jobs.size())
+    throw UsageError("meshqa sweep: --job " + std::to_string(number) + ", but the spec has " +
+                     std::to_string(plan.jobs.size()) + " jobs");
+  options.log = nullptr;
+  Progress progress;
+  install_interrupt_handler(progress);
+  const SweepResult result = run_sweep(plan, {&plan.jobs[number - 1]}, registry, options, progress);
+  remove_interrupt_handler();
+  return result.cancelled ? 130 : result.counts.failed > 0 ? 1 : 0;
+}
+
+// Each job in a child process of this program, with the limits asked for.
+std::function<ElsewhereOutcome(const SweepJob&, const std::vector<std::string>&)> child_runner(
+    const Arguments& args, const SweepOptions& options, Progress& progress) {
+  ChildLimits limits;
+  if (const auto text = args.value("time-limit")) {
+    const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), limits.seconds);
+    if (ec != std::errc() || end != text->data() + text->size() || !(limits.seconds > 0))
+      throw UsageError("--time-limit needs a positive number of seconds, got '" + *text + "'");
+  }
+  if (const auto text = args.value("max-memory")) limits.memory = parse_size(*text, "max-memory");
+  std::vector<std::string> base = {QCoreApplication::applicationFilePath().toStdString(),
+                                   "sweep",
+                                   absolute(args.positionals[0]),
+                                   "--cache",
+                                   absolute(options.cache_dir.empty() ? options.out_dir + "/cache" : options.cache_dir),
+                                   "--quiet"};
+  if (!options.maps_dir.empty()) base.insert(base.end(), {"--maps", absolute(options.maps_dir)});
+  if (const auto threads = args.value("threads")) base.insert(base.end(), {"--threads", *threads});
+  const std::string jobs_dir = absolute(options.out_dir) + "/.jobs";
+  return [base, jobs_dir, limits, &progress](const SweepJob& job, const std::vector<std::string>& metrics) {
+    const std::string dir = jobs_dir + "/" + std::to_string(job.index + 1);
+    std::vector<std::string> argv = base;
+    std::string labels;
+    for (const std::string& m : metrics) labels += (labels.empty() ? "" : ",") + m;
+    argv.insert(argv.end(), {"-o", dir, "--job", std::to_string(job.index + 1), "--job-metrics", labels});
+    ElsewhereOutcome outcome = run_child_job(argv, dir, limits, progress);
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+    return outcome;
+  };
+}
+
 }  // namespace
 
 int run_sweep_command(PluginRegistry& registry, const Arguments& args) {
@@ -160,13 +218,18 @@ int run_sweep_command(PluginRegistry& registry, const Arguments& args) {
   options.maps_dir = args.value("maps").value_or("");
   if (!args.quiet()) options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   options.warn = [](const std::string& line) { std::fprintf(stderr, "meshqa: warning: %s\n", line.c_str()); };
+  if (args.value("job"))
+    return run_one_job(spec, registry, options, positive_count(args, "job"), args.value("job-metrics"));
 
   ProgressBar bar(args.quiet());
   Progress progress(bar.sink());
+  if (!args.flag("in-process")) options.run_elsewhere = child_runner(args, options, progress);
   install_interrupt_handler(progress);
   const SweepResult result = run_sweep(plan, shard_jobs(plan, shard.index, shard.count), registry, options, progress);
   remove_interrupt_handler();
   bar.finish();
+  std::error_code ignored;
+  std::filesystem::remove(std::filesystem::path(options.out_dir) / ".jobs", ignored);  // only when empty
   if (result.cancelled) {
     std::fprintf(stderr,
                  "meshqa: interrupted (%s); the finished results are cached in %s, run the same command to resume\n",

@@ -62,7 +62,7 @@ TEST_F(EvaluationTest, EveryStateWithItsReason) {
   EXPECT_EQ(e[2].status, EvaluationStatus::Failed);
   EXPECT_EQ(e[2].reason, "no area");
   EXPECT_EQ(e[3].status, EvaluationStatus::Failed);
-  EXPECT_NE(e[3].reason.find("not an exception"), std::string::npos);
+  EXPECT_EQ(e[3].reason, "throws-anything threw something that is not a std::exception");
   EXPECT_EQ(e[4].status, EvaluationStatus::Failed);
   EXPECT_NE(e[4].reason.find("NaN"), std::string::npos) << e[4].reason;
   EXPECT_EQ(e[5].status, EvaluationStatus::Failed);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "meshqa/evaluation.h"
 
+#include <new>
+
 #include "meshqa/error.h"
 #include "meshqa/progress.h"
 #include "meshqa/registry.h"
@@ -49,6 +51,9 @@ Evaluation evaluate_one(const Mesh& reference, const Mesh& distorted, const Metr
   } catch (const Cancelled&) {
     e.status = EvaluationStatus::Cancelled;
     e.reason = "cancelled";
+  } catch (const std::bad_alloc&) {
+    e.status = EvaluationStatus::Failed;
+    e.reason = "ran out of memory (an allocation failed; a memory limit, if one is set, applies)";
   } catch (const std::exception& ex) {
     e.status = EvaluationStatus::Failed;
     e.reason = ex.what();

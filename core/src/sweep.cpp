@@ -305,7 +305,12 @@ class JobRunner {
         pending.push_back(std::move(key));
       }
     }
-    if (!pending.empty() && !progress_.cancel_requested()) compute(pending);
+    if (!pending.empty() && !progress_.cancel_requested()) {
+      if (options_.run_elsewhere)
+        compute_elsewhere(pending);
+      else
+        compute(pending);
+    }
     return std::move(outcome_);
   }
 
@@ -337,6 +342,53 @@ class JobRunner {
           e.result ? e.result->scalars : std::vector<Scalar>{}, e.result ? e.result->seconds : 0, false);
     };
     evaluate(*reference, *distorted, requests, quiet, observer, labels());
+  }
+
+  // The other process's rows for the pending keys; where it gave none, what it cached
+  // before it ended, and failed rows with its fate for the rest.
+  void compute_elsewhere(const std::vector<MetricKey>& pending) {
+    std::vector<std::string> labels;
+    labels.reserve(pending.size());
+    for (const MetricKey& key : pending) labels.push_back(key.spec->label);
+    const ElsewhereOutcome other = options_.run_elsewhere(job_, labels);
+    std::vector<MetricKey> left;
+    for (const MetricKey& key : pending)
+      if (!take_elsewhere_result(key, other)) left.push_back(key);
+    for (const MetricKey& key : left) {
+      const ElsewhereOutcome alone =
+          left.size() == 1 || progress_.cancel_requested() ? other : options_.run_elsewhere(job_, {key.spec->label});
+      if (!take_elsewhere_result(key, alone))
+        add(base_row(job_, key), "failed",
+            alone.ran ? "the job's process gave no result for it" : "the job's process " + alone.reason, {}, 0, false);
+    }
+  }
+
+  // The key's rows from the other process, or what it cached before it ended.
+  bool take_elsewhere_result(const MetricKey& key, const ElsewhereOutcome& other) {
+    std::vector<ResultRow> rows;
+    for (const ResultRow& r : other.rows)
+      if (r.key == key.hash) rows.push_back(r);
+    if (!rows.empty()) {
+      add_rows(std::move(rows));
+      return true;
+    }
+    const auto cached = cache_.result(key);
+    if (!cached) return false;
+    add(base_row(job_, key), cached->status, cached->reason, cached->scalars, cached->seconds, false);
+    return true;
+  }
+
+  // Rows made elsewhere, counted and logged as if made here.
+  void add_rows(std::vector<ResultRow> rows) {
+    const ResultRow& r = rows.front();
+    std::vector<Scalar> scalars;
+    for (const ResultRow& row : rows)
+      if (row.has_value()) scalars.push_back({row.quantity, row.value, row.unit, {}});
+    ResultRow base = r;
+    base.quantity.clear();
+    base.value = std::nan("");
+    base.headline = true;
+    add(base, r.status, r.reason, scalars, r.seconds, false);
   }
 
   // The reference's file, and the distorted file or what made the distorted mesh.
@@ -561,9 +613,15 @@ SweepResult run_sweep(const SweepPlan& plan, const std::vector<const SweepJob*>&
   std::vector<JobOutcome> outcomes(jobs.size());
   // Jobs run side by side; each metric inside also runs in parallel, and TBB shares
   // the cores between both levels.
-  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
-    outcomes[i] = run_job(plan, *jobs[i], registry, numbered, models, progress);
-  });
+  if (options.run_elsewhere) {
+    // Each job's process uses every core itself.
+    for (std::size_t i = 0; i < jobs.size() && !progress.cancel_requested(); ++i)
+      outcomes[i] = run_job(plan, *jobs[i], registry, numbered, models, progress);
+  } else {
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
+      outcomes[i] = run_job(plan, *jobs[i], registry, numbered, models, progress);
+    });
+  }
   SweepResult result;
   for (auto& o : outcomes) {
     result.rows.insert(result.rows.end(), o.rows.begin(), o.rows.end());

@@ -196,6 +196,26 @@ if [ -n "$faulty" ]; then
   grep -E "^msdm2 +0 " "$work/out" >/dev/null && pass || fail "msdm2 must still run beside faulty plugins"
   expect_error faulty-metric "fixture-throws_int threw something that is not a std::exception" \
     "$meshqa" metric fixture-throws_int "$bunny" "$bunny"
+  # A sweep runs each job in a child process: a crash, an abort, a hang past the time
+  # limit and an allocation past the memory limit fail only their own rows.
+  cp "$faulty"/fixture_plugin_{segfault,abort,hangs,hogs_memory}.so "$work/faulty/"
+  cat >"$work/faults.json" <<JSON
+{"name": "faults", "models": [{"name": "bunny", "file": "$(cd "$(dirname "$bunny")" && pwd)/$(basename "$bunny")"}],
+ "distortions": [{"label": "noise", "filter": "noise", "grid": {"intensity": [0.001], "seed": 3}}],
+ "metrics": ["rms", "fixture-segfault", "fixture-throws_int", "fixture-abort", "fixture-hangs", "fixture-hogs_memory"]}
+JSON
+  "$meshqa" sweep "$work/faults.json" -o "$work/faults" --time-limit 2 --max-memory 2G >"$work/out" 2>"$work/err"
+  [ $? -eq 1 ] && pass || fail "a sweep with failed rows should exit 1"
+  for expected in "rms: 6.36501" "fixture-segfault: failed (the job's process crashed: signal 11" \
+    "fixture-throws_int: failed (fixture-throws_int threw something that is not a std::exception)" \
+    "fixture-abort: failed (the job's process crashed: signal 6" \
+    "fixture-hangs: failed (the job's process ran past the time limit of 2 s and was stopped)" \
+    "fixture-hogs_memory: failed (ran out of memory"; do
+    grep -qF -- "$expected" "$work/err" && pass || fail "faulty sweep: no '$expected' in: $(cat "$work/err")"
+  done
+  [ ! -e "$work/faults/.jobs" ] && pass || fail "the sweep left its job folders behind"
+  "$meshqa" sweep "$work/faults.json" -o "$work/faults" --time-limit 2 --max-memory 2G >"$work/out" 2>"$work/err"
+  grep -qF "rms: 6.36501" "$work/err" && grep -qF "(cached)" "$work/err" && pass || fail "rerun: rms not cached"
   unset MESHQA_PLUGIN_PATH
 fi
 

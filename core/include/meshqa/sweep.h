@@ -60,6 +60,13 @@ MESHQA_CORE_EXPORT std::vector<const SweepJob*> shard_jobs(const SweepPlan& plan
 // Every job, longest first (ties in job order): the order to hand them to a cluster.
 MESHQA_CORE_EXPORT std::vector<const SweepJob*> jobs_by_cost(const SweepPlan& plan);
 
+// What running a job in another process gave: its rows, or why there are none.
+struct ElsewhereOutcome {
+  bool ran = false;
+  std::vector<ResultRow> rows;
+  std::string reason;  // when !ran: "crashed (signal 11, SIGSEGV)"
+};
+
 struct SweepOptions {
   std::string out_dir;
   std::string cache_dir;  // empty: out_dir/cache (shards of one sweep may share one)
@@ -68,6 +75,14 @@ struct SweepOptions {
   std::function<void(const std::string& line)> log;
   // Problems that do not stop the sweep (a corrupt cache entry that is recomputed).
   std::function<void(const std::string& line)> warn;
+  // When set, a job with anything to compute runs through this instead of in this
+  // process (the CLI runs it in a child process, so that a plugin that crashes, runs
+  // out of memory or overruns a time limit fails only its own rows). It gets the
+  // labels of the metrics to compute and returns their rows, or the reason it gave
+  // none. What the other process cached before it died is kept; when it died with
+  // several metrics left, each is run again alone, so that the failure lands on the
+  // metric that caused it. Jobs then run one after the other.
+  std::function<ElsewhereOutcome(const SweepJob& job, const std::vector<std::string>& metrics)> run_elsewhere;
 };
 
 struct SweepCounts {
