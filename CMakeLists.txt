@@ -22,6 +22,14 @@ option(MESHQA_BUILD_TESTS "Build the test suites" ON)
 option(MESHQA_PCH "Use precompiled headers for CGAL" ON)
 option(MESHQA_BUILD_VIEWER "Build the Qt/OpenGL desktop viewer" ON)
 option(MESHQA_BUILD_PYTHON "Build the Python module (when python3-dev, pybind11-dev and numpy are found)" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer over everything built. Meant for
+# a build without the viewer and the Python module (a sanitized library cannot be
+# loaded into an unsanitized Python); see docs/hardening.md.
+option(MESHQA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MESHQA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
