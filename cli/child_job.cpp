@@ -95,7 +95,7 @@ ElsewhereOutcome run_child_job(const std::vector<std::string>& argv, const std::
   if (pid == 0) {
     if (limits.memory > 0) {
       const rlimit cap{limits.memory, limits.memory};
-      ::setrlimit(RLIMIT_AS, &cap);
+      ::setrlimit(RLIMIT_DATA, &cap);  // heap and private mappings, not the libraries mapped
     }
     ::dup2(messages, STDERR_FILENO);
     ::execv(args[0], args.data());

@@ -222,6 +222,7 @@ int run_help(PluginRegistry& registry, const Arguments& args) {
         {"description", info->description},
         {"citation", info->citation},
         {"cost", {{"seconds_per_million_vertices", info->cost}, {"seconds_per_call", info->cost_per_call}}},
+        {"memory_per_vertex", info->memory},
         {"parameters", params_json(specs)}};
     print(out.dump(2) + "\n");
     return 0;

@@ -187,6 +187,7 @@ std::function<ElsewhereOutcome(const SweepJob&, const std::vector<std::string>&)
                                    "--quiet"};
   if (!options.maps_dir.empty()) base.insert(base.end(), {"--maps", absolute(options.maps_dir)});
   if (const auto threads = args.value("threads")) base.insert(base.end(), {"--threads", *threads});
+  if (const auto memory = args.value("max-memory")) base.insert(base.end(), {"--max-memory", *memory});
   const std::string jobs_dir = absolute(options.out_dir) + "/.jobs";
   return [base, jobs_dir, limits, &progress](const SweepJob& job, const std::vector<std::string>& metrics) {
     const std::string dir = jobs_dir + "/" + std::to_string(job.index + 1);
@@ -218,6 +219,7 @@ int run_sweep_command(PluginRegistry& registry, const Arguments& args) {
   options.maps_dir = args.value("maps").value_or("");
   if (!args.quiet()) options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   options.warn = [](const std::string& line) { std::fprintf(stderr, "meshqa: warning: %s\n", line.c_str()); };
+  if (const auto text = args.value("max-memory")) options.max_memory = parse_size(*text, "max-memory");
   if (args.value("job"))
     return run_one_job(spec, registry, options, positive_count(args, "job"), args.value("job-metrics"));
 

@@ -78,12 +78,13 @@ class Sweep : public ::testing::Test {
     return file;
   }
 
-  SweepResult run(const std::string& spec_text) {
+  SweepResult run(const std::string& spec_text, std::size_t max_memory = 0) {
     const ExperimentSpec spec = read_spec(spec_file(spec_text).string(), *registry_);
     const SweepPlan plan = plan_sweep(spec, *registry_);
     std::vector<const SweepJob*> jobs;
     for (const auto& j : plan.jobs) jobs.push_back(&j);
     SweepOptions options;
+    options.max_memory = max_memory;
     options.out_dir = (dir_ / "out").string();
     options.warn = [this](const std::string& line) { warnings_.push_back(line); };
     Progress progress;
@@ -206,6 +207,22 @@ TEST_F(Sweep, AFailureHasNoValueIsNotCachedAndIsRetried) {
   const SweepResult fixed = run(kSpec);
   EXPECT_EQ(fixed.counts.done, 4u);
   EXPECT_EQ(fixed.counts.failed, 0u);
+}
+
+TEST_F(Sweep, AMetricOverTheMemoryLimitIsNotRunAndSaysItsEstimate) {
+  // ball.off has 162 vertices: 324 in the pair. rms declares nothing beyond the
+  // meshes, hausdorff 300 bytes per vertex: 32 MB + 324 * 300 B and + 324 * 600 B.
+  const char* spec = R"({"models": ["models/ball.off"],
+    "distortions": [{"label": "smooth", "filter": "laplacian", "grid": {"factor": 0.2}}],
+    "metrics": ["rms", "hausdorff"]})";
+  const SweepResult r = run(spec, 32'150'000);
+  EXPECT_EQ(headline(r, "ball", "rms").status, "done");
+  const ResultRow& refused = headline(r, "ball", "hausdorff");
+  EXPECT_EQ(refused.status, "failed");
+  EXPECT_EQ(refused.reason,
+            "not run: it would need about 32.19 MB (300 bytes per vertex as its plugin declares, on 324 vertices, plus "
+            "the meshes), over --max-memory 32.15 MB");
+  EXPECT_TRUE(std::isnan(refused.value));
 }
 
 TEST_F(Sweep, NotApplicableIsAStatusWithItsReason) {

@@ -110,6 +110,7 @@ ordered_json plugin_json(const PluginInfo& info, const ParamList& params, const 
   for (Requirement r : info.requirements) j["requirements"].push_back(requirement_key(r));
   j["cost"] = info.cost;
   j["cost_per_call"] = info.cost_per_call;
+  if (info.memory > 0) j["memory"] = info.memory;
   if (metric) {
     j["score"] = {{"direction", metric->direction == ScoreDirection::HigherIsBetter ? "higher" : "lower"},
                   {"unit", metric->unit},
@@ -139,6 +140,7 @@ PluginDescription plugin_from_json(const ordered_json& j) {
   for (const auto& r : j.at("requirements")) i.requirements.push_back(requirement_from_key(r.get<std::string>()));
   i.cost = j.value("cost", 1.0);
   i.cost_per_call = j.value("cost_per_call", 0.0);
+  i.memory = j.value("memory", 0.0);
   if (d.is_metric) {
     const auto& score = j.at("score");
     i.direction = score.at("direction").get<std::string>() == "higher" ? ScoreDirection::HigherIsBetter

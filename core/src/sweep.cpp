@@ -282,6 +282,18 @@ bool maps_present(const SweepOptions& options, const SweepJob& job, const Metric
   return true;
 }
 
+// Memory of a process holding two meshes, for the estimate before a metric runs:
+// Surface_mesh and the file's soup while it loads, measured with `meshqa metric rms`
+// on a 104k-vertex pair (61 MB peak).
+constexpr double kMeshBytesPerVertex = 300;
+constexpr double kProcessBytes = 32e6;
+
+// "182 MB", "32.19 MB": to 10 kB below 100 MB.
+std::string megabytes(double bytes) {
+  const double mb = bytes / 1e6;
+  return format_number(mb < 100 ? std::round(mb * 100) / 100 : std::round(mb)) + " MB";
+}
+
 class JobRunner {
  public:
   JobRunner(const SweepPlan& plan, const SweepJob& job, const PluginRegistry& registry, const SweepOptions& options,
@@ -305,6 +317,7 @@ class JobRunner {
         pending.push_back(std::move(key));
       }
     }
+    if (options_.max_memory > 0) pending = within_memory(std::move(pending));
     if (!pending.empty() && !progress_.cancel_requested()) {
       if (options_.run_elsewhere)
         compute_elsewhere(pending);
@@ -342,6 +355,26 @@ class JobRunner {
           e.result ? e.result->scalars : std::vector<Scalar>{}, e.result ? e.result->seconds : 0, false);
     };
     evaluate(*reference, *distorted, requests, quiet, observer, labels());
+  }
+
+  // The metrics whose estimated memory fits options.max_memory; the others fail,
+  // with the estimate.
+  std::vector<MetricKey> within_memory(std::vector<MetricKey> pending) {
+    std::vector<MetricKey> fitting;
+    for (MetricKey& key : pending) {
+      const double declared = key.metric->info().memory;
+      const double estimate = kProcessBytes + (kMeshBytesPerVertex + declared) * job_.vertices;
+      if (estimate <= static_cast<double>(options_.max_memory)) {
+        fitting.push_back(std::move(key));
+        continue;
+      }
+      add(base_row(job_, key), "failed",
+          "not run: it would need about " + megabytes(estimate) + " (" + format_number(declared) +
+              " bytes per vertex as its plugin declares, on " + format_number(job_.vertices) +
+              " vertices, plus the meshes), over --max-memory " + megabytes(static_cast<double>(options_.max_memory)),
+          {}, 0, false);
+    }
+    return fitting;
   }
 
   // The other process's rows for the pending keys; where it gave none, what it cached
@@ -507,6 +540,7 @@ void add_distortion_jobs(const ExperimentSpec& spec, const PluginRegistry& regis
         // The distorted mesh is taken to be as large as the model: exact for every
         // filter that moves vertices, a guess for remeshing ones.
         const auto vertices = static_cast<double>(estimated_vertex_count(model.file));
+        job.vertices = 2 * vertices;
         job.cost = filter->info().cost_per_call + filter->info().cost * vertices * 1e-6 +
                    metrics_cost(spec, registry, 2 * vertices);
         plan.jobs.push_back(std::move(job));
@@ -537,9 +571,8 @@ SweepPlan plan_sweep(const ExperimentSpec& spec, const PluginRegistry& registry)
     job.distorted_hash = hash(pair.distorted);
     job.distorted_key = job.distorted_hash;
     job.distorted_key_text = json{{"kind", "file"}, {"sha256", job.distorted_hash}}.dump();
-    job.cost = metrics_cost(
-        spec, registry,
-        static_cast<double>(estimated_vertex_count(pair.reference) + estimated_vertex_count(pair.distorted)));
+    job.vertices = static_cast<double>(estimated_vertex_count(pair.reference) + estimated_vertex_count(pair.distorted));
+    job.cost = metrics_cost(spec, registry, job.vertices);
     plan.jobs.push_back(std::move(job));
   }
   return plan;

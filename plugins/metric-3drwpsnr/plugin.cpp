@@ -74,6 +74,9 @@ std::shared_ptr<const Metric> rwpsnr_metric() {
   i.name = "3DrwPSNR";
   i.version = "1.0";
   i.cost = 2.7;  // s per million vertices: meshqa bench, armadillo.off, 2 cores
+  // bytes per vertex beyond the meshes: /usr/bin/time -v, armadillo subdivided once (104k vertices) vs its Laplacian
+  // copy
+  i.memory = 5;
   i.description =
       "3D relative weighted PSNR: relative vertex differences weighted by the spread of the distorted mesh (the "
       "seed paper's metric).";

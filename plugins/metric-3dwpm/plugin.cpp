@@ -75,13 +75,16 @@ MetricResult wpm(const std::string& id, const Mesh& reference, const Mesh& disto
 }
 
 // cost: seconds per million vertices (meshqa bench, armadillo.off, 2 cores).
+// cost: s per million vertices (meshqa bench); memory: bytes per vertex beyond the
+// meshes (/usr/bin/time -v, armadillo subdivided once vs its Laplacian copy).
 MetricInfo wpm_info(const char* id, const char* name, const char* what, std::string help, const char* source,
-                    double cost) {
+                    double cost, double memory) {
   MetricInfo i;
   i.id = id;
   i.name = name;
   i.version = "1.0";
   i.cost = cost;
+  i.memory = memory;
   i.description = std::string("Log relative change of the global surface roughness, roughness from ") + what + ".";
   i.citation = std::string(kCitation) + source;
   i.help = std::move(help);
@@ -122,7 +125,7 @@ std::shared_ptr<const Metric> wpm1() {
       .with_unit("rings")
       .with_help("Ring sizes 1..scales whose dihedral-angle variances are averaged.");
   return make_metric(wpm_info("3dwpm1", "3DWPM1", "dihedral angles", std::string(kCommonHelp) + kDihedralHelp,
-                              " Dihedral-angle roughness: ibid.", 2.2),
+                              " Dihedral-angle roughness: ibid.", 2.2, 15),
                      p, scale_free(run_as(RoughnessKind::Dihedral, "3dwpm1")));
 }
 
@@ -143,7 +146,7 @@ std::shared_ptr<const Metric> wpm2() {
   return make_metric(wpm_info("3dwpm2", "3DWPM2", "smoothing", std::string(kCommonHelp) + kSmoothingHelp,
                               " Smoothing roughness: E. Drelie Gelasca, T. Ebrahimi, M. Corsini, M. Barni: Objective "
                               "evaluation of the perceptual quality of 3D watermarking, ICIP 2005.",
-                              1.0),
+                              1.0, 90),
                      p, scale_free(run_as(RoughnessKind::Smoothing, "3dwpm2")));
 }
 

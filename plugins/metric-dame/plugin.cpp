@@ -73,6 +73,9 @@ std::shared_ptr<const Metric> dame_metric() {
   i.name = "DAME";
   i.version = "1.0";
   i.cost = 11;  // s per million vertices: meshqa bench, armadillo.off, 2 cores
+  // bytes per vertex beyond the meshes: /usr/bin/time -v, armadillo subdivided once (104k vertices) vs its Laplacian
+  // copy
+  i.memory = 270;
   i.description =
       "Dihedral Angle Mesh Error: change of the oriented dihedral angle at every edge, weighted by masking "
       "(roughness of the reference) and visibility, averaged over the edges.";

@@ -73,6 +73,9 @@ std::shared_ptr<const Metric> fmpd_metric() {
   i.name = "FMPD";
   i.version = "1.0";
   i.cost = 0.46;  // s per million vertices: meshqa bench, armadillo.off, 2 cores
+  // bytes per vertex beyond the meshes: /usr/bin/time -v, armadillo subdivided once (104k vertices) vs its Laplacian
+  // copy
+  i.memory = 5;
   i.description =
       "Fast Mesh Perceptual Distance: difference of the global roughness of the two meshes (Laplacian of the "
       "Gaussian curvature, with a masking power function); reduced reference, any connectivity.";

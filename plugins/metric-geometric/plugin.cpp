@@ -86,6 +86,9 @@ std::shared_ptr<const Metric> hausdorff_metric() {
   // small meshes cost a fixed 0.18 s.
   i.cost = 9.7;
   i.cost_per_call = 0.18;
+  // bytes per vertex beyond the meshes: /usr/bin/time -v, armadillo subdivided once (104k vertices) vs its Laplacian
+  // copy
+  i.memory = 300;
 
   ParamBinding<SurfaceDistanceParams> p;
   p.bind("samples", &SurfaceDistanceParams::samples)

@@ -63,6 +63,9 @@ std::shared_ptr<const Metric> gl_metric(const char* id, const char* name, double
   i.name = name;
   i.version = "1.0";
   i.cost = 0.35;  // s per million vertices: meshqa bench, armadillo.off, 2 cores
+  // bytes per vertex beyond the meshes: /usr/bin/time -v, armadillo subdivided once (104k vertices) vs its Laplacian
+  // copy
+  i.memory = 25;
   i.description =
       "Geometric Laplacian distance: vertex-position error plus Laplacian-coordinate (smoothness) "
       "error, alpha = " +

@@ -62,6 +62,9 @@ std::shared_ptr<const Metric> msdm_metric() {
   i.name = "MSDM";
   i.version = "1.0";
   i.cost = 2.3;  // s per million vertices: meshqa bench, armadillo.off, 2 cores
+  // bytes per vertex beyond the meshes: /usr/bin/time -v, armadillo subdivided once (104k vertices) vs its Laplacian
+  // copy
+  i.memory = 60;
   i.description =
       "Mesh structural distortion measure: curvature statistics of local windows around corresponding vertices.";
   i.citation =

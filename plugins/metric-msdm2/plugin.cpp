@@ -105,6 +105,9 @@ std::shared_ptr<const Metric> msdm2_metric() {
   i.name = "MSDM2";
   i.version = "1.0";
   i.cost = 3.2;  // s per million vertices: meshqa bench, armadillo.off, 2 cores
+  // bytes per vertex beyond the meshes: /usr/bin/time -v, armadillo subdivided once (104k vertices) vs its Laplacian
+  // copy
+  i.memory = 420;
   i.description =
       "Multiscale mesh structural distortion measure: curvature statistics of local windows at three scales, for "
       "meshes of any connectivity.";

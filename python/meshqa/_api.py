@@ -52,6 +52,7 @@ class Plugin:
     source: str  # the module file it comes from
     cost: float = 1.0  # seconds per million vertices (of both meshes for a metric): sweeps balance shards by it
     cost_per_call: float = 0.0  # seconds per call whatever the size
+    memory_per_vertex: float = 0.0  # bytes per vertex beyond the meshes (0: not declared)
     direction: str = ""  # metrics: "higher is better" or "lower is better"
     unit: str = ""  # metrics: unit of the headline value
     best: float = 0.0  # metrics: the value for identical meshes

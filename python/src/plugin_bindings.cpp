@@ -60,6 +60,7 @@ py::dict plugin_dict(const PluginInfo& info, const ParamList& params, const Metr
   d["help"] = info.help;
   d["cost"] = info.cost;  // seconds per million vertices, what sweeps balance shards by
   d["cost_per_call"] = info.cost_per_call;
+  d["memory_per_vertex"] = info.memory;
   py::list requirements;
   for (Requirement r : info.requirements) requirements.append(requirement_text(r));
   d["requirements"] = requirements;

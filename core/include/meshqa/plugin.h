@@ -23,7 +23,7 @@ class Progress;
 // Interface version. A change that breaks existing plugins bumps the major number
 // (and the IID in plugin_module.h); additions bump the minor number.
 constexpr int kInterfaceMajor = 2;
-constexpr int kInterfaceMinor = 0;
+constexpr int kInterfaceMinor = 1;  // 1: PluginInfo::memory
 
 // What a plugin needs of its input; checked by the host before running, so that it
 // can explain a refusal instead of failing half-way.
@@ -62,6 +62,10 @@ struct PluginInfo {
   // Seconds per call whatever the size (a metric that samples a fixed number of
   // points on small meshes, say), added to the above.
   double cost_per_call = 0.0;
+  // Bytes of memory per vertex (of both meshes, for a metric) it needs beyond the
+  // meshes themselves, as measured on a 104k-vertex pair: a sweep with --max-memory
+  // refuses, with the estimate, a job that would need more. 0 when not declared.
+  double memory = 0.0;
 };
 
 enum class ScoreDirection { HigherIsBetter, LowerIsBetter };

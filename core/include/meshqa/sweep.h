@@ -43,6 +43,8 @@ struct SweepJob {
   // Estimated seconds: the plugins' declared costs times the vertex counts. Shards
   // are balanced, and cluster jobs ordered, by it.
   double cost = 0;
+  // Estimated vertices of both meshes, for the memory estimate.
+  double vertices = 0;
 };
 
 struct SweepPlan {
@@ -83,6 +85,9 @@ struct SweepOptions {
   // several metrics left, each is run again alone, so that the failure lands on the
   // metric that caused it. Jobs then run one after the other.
   std::function<ElsewhereOutcome(const SweepJob& job, const std::vector<std::string>& metrics)> run_elsewhere;
+  // When set, a metric whose estimated memory (the meshes, plus its declared bytes
+  // per vertex) is larger is not run: its row fails with the estimate.
+  std::size_t max_memory = 0;
 };
 
 struct SweepCounts {
