@@ -23,18 +23,18 @@ meshqa_add_test_executable(test_core
 
 # Experiments: content-keyed cache, failures, spec validation, corpora.
 meshqa_add_test_executable(test_sweep
-  SOURCES test_sweep.cpp test_meshes.cpp
+  SOURCES test_sweep.cpp test_meshes.cpp qt_test_main.cpp
   LIBRARIES meshqa::core Qt6::Core)
 add_dependencies(test_sweep meshqa_plugins)
 
 # Every plugin module the build makes, loaded through the registry.
 meshqa_add_test_executable(test_plugins
-  SOURCES test_plugins.cpp
+  SOURCES test_plugins.cpp test_meshes.cpp qt_test_main.cpp
   LIBRARIES meshqa::core Qt6::Core)
 add_dependencies(test_plugins meshqa_plugins)
 
 # Every metric on degenerate and extreme geometry; each case under a time limit.
-add_executable(test_degenerate test_degenerate.cpp test_meshes.cpp)
+add_executable(test_degenerate test_degenerate.cpp test_meshes.cpp qt_test_main.cpp)
 target_link_libraries(test_degenerate PRIVATE meshqa::core Qt6::Core GTest::gtest)
 target_compile_definitions(test_degenerate PRIVATE MESHQA_PLUGIN_DIR="${MESHQA_PLUGIN_OUTPUT_DIR}"
   MESHQA_TEST_DATA_DIR="${MESHQA_TEST_DATA_DIR}")
@@ -51,7 +51,7 @@ meshqa_add_test_executable(test_algorithms
 # The registry, with real plugin modules and deliberately broken ones.
 add_subdirectory(fixtures)
 meshqa_add_test_executable(test_registry
-  SOURCES test_registry.cpp
+  SOURCES test_registry.cpp qt_test_main.cpp
   LIBRARIES meshqa::core Qt6::Core)
 add_dependencies(test_registry meshqa_plugin_laplacian meshqa_plugin_3drwpsnr meshqa_plugin_geometric
   fixture_plugin_future fixture_plugin_cgal)

@@ -6,7 +6,6 @@
 // seconds are printed.
 #include <gtest/gtest.h>
 
-#include <QCoreApplication>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,15 +20,6 @@
 
 namespace meshqa {
 namespace {
-
-const PluginRegistry& registry() {
-  static const PluginRegistry* r = [] {
-    auto* reg = new PluginRegistry;
-    reg->load_directory(MESHQA_PLUGIN_DIR);
-    return reg;
-  }();
-  return *r;
-}
 
 Mesh transformed(Mesh mesh, const std::function<Point(const Point&)>& f) {
   for (const Vertex v : mesh.vertices()) mesh.point(v) = f(mesh.point(v));
@@ -124,7 +114,7 @@ TEST_P(Degenerate, EveryMetricGivesANumberOrAReason) {
   const Case& c = cases()[GetParam()];
   const Mesh reference = c.reference();
   const Mesh distorted = c.distorted(reference);
-  const auto requests = every_metric(registry());
+  const auto requests = every_metric(test::built_plugins());
   ASSERT_GE(requests.size(), 11u);
   for (const bool identical : {true, false}) {
     const Mesh& other = identical ? reference : distorted;
@@ -153,9 +143,3 @@ INSTANTIATE_TEST_SUITE_P(Geometry, Degenerate, ::testing::Range<std::size_t>(0, 
 
 }  // namespace
 }  // namespace meshqa
-
-int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "meshqa/io.h"
+#include "meshqa/registry.h"
 
 namespace meshqa::test {
 
@@ -61,5 +62,14 @@ Mesh sphere(int levels, double radius) {
 std::string data_path(const std::string& name) { return std::string(MESHQA_TEST_DATA_DIR) + "/" + name; }
 
 Mesh data_mesh(const std::string& name) { return read_mesh(data_path(name)); }
+
+const PluginRegistry& built_plugins() {
+  static const PluginRegistry* registry = [] {
+    auto* r = new PluginRegistry;  // never destroyed: plugins may outlive static destruction
+    r->load_directory(MESHQA_PLUGIN_DIR);
+    return r;
+  }();
+  return *registry;
+}
 
 }  // namespace meshqa::test

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Small meshes built in code for tests.
+// Test helpers: small meshes built in code, the bundled meshes, the built plugins.
 #pragma once
 
 #include <string>
 
 #include "meshqa/mesh.h"
+
+namespace meshqa {
+class PluginRegistry;
+}
 
 namespace meshqa::test {
 
@@ -15,5 +19,7 @@ Mesh sphere(int levels, double radius = 1.0);
 // Reads a bundled mesh from tests/data.
 Mesh data_mesh(const std::string& name);
 std::string data_path(const std::string& name);
+// Every plugin module the build made, loaded once.
+const PluginRegistry& built_plugins();
 
 }  // namespace meshqa::test

@@ -4,7 +4,6 @@
 // declares. Also: the registry lists the plugins from metadata without loading them.
 #include <gtest/gtest.h>
 
-#include <QCoreApplication>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -14,18 +13,12 @@
 #include "meshqa/mesh.h"
 #include "meshqa/progress.h"
 #include "meshqa/registry.h"
+#include "test_meshes.h"
 
 namespace meshqa {
 namespace {
 
-const PluginRegistry& registry() {
-  static const PluginRegistry* r = [] {
-    auto* reg = new PluginRegistry;
-    reg->load_directory(MESHQA_PLUGIN_DIR);
-    return reg;
-  }();
-  return *r;
-}
+const PluginRegistry& registry() { return test::built_plugins(); }
 
 const Mesh& bunny() {
   static const Mesh m = read_mesh(std::string(MESHQA_TEST_DATA_DIR) + "/bunny2503.off");
@@ -153,9 +146,3 @@ TEST(Plugins, NonFiniteCoordinatesAreRefusedBeforeAnyPluginRuns) {
 
 }  // namespace
 }  // namespace meshqa
-
-int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -5,7 +5,6 @@
 // folders, globs and pairs.
 #include <gtest/gtest.h>
 
-#include <QCoreApplication>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -366,9 +365,3 @@ TEST_F(Sweep, AJobWithNoResultBecomesFailedRowsNamingTheReason) {
 
 }  // namespace
 }  // namespace meshqa
-
-int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -37,26 +37,30 @@ class UnitScale {
   double factor_ = 1;
 };
 
-// A metric body run at unit scale: its value does not depend on the scale.
-template <class Body>
-auto scale_free(Body body) {
+// A metric body run at unit scale. With kLengths its scalars and maps in "mesh
+// units" are scaled back (Hausdorff, RMS); without, its value does not depend on
+// the scale (MSDM2, DAME, ...).
+template <bool kLengths, class Body>
+auto at_unit_scale(Body body) {
   return [body](const Mesh& reference, const Mesh& distorted, const auto& params, Progress& progress) {
     const UnitScale unit(reference, distorted);
     MetricResult result = body(unit.reference(), unit.distorted(), params, progress);
-    unit.note(result);
+    if (kLengths)
+      unit.restore_lengths(result);
+    else
+      unit.note(result);
     return result;
   };
 }
 
-// A metric body run at unit scale whose lengths ("mesh units") are scaled back.
+template <class Body>
+auto scale_free(Body body) {
+  return at_unit_scale<false>(std::move(body));
+}
+
 template <class Body>
 auto scale_lengths(Body body) {
-  return [body](const Mesh& reference, const Mesh& distorted, const auto& params, Progress& progress) {
-    const UnitScale unit(reference, distorted);
-    MetricResult result = body(unit.reference(), unit.distorted(), params, progress);
-    unit.restore_lengths(result);
-    return result;
-  };
+  return at_unit_scale<true>(std::move(body));
 }
 
 }  // namespace meshqa

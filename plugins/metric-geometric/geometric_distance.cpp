@@ -4,7 +4,6 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Simple_cartesian.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -20,6 +19,7 @@
 #include "meshqa/mesh_check.h"
 #include "meshqa/parallel.h"
 #include "meshqa/progress.h"
+#include "plain_points.h"
 
 namespace meshqa {
 namespace {
@@ -31,23 +31,9 @@ namespace {
 // 1e38 makes every interval useless, and each took minutes on the 1,197-vertex hand
 // instead of a second. A tie only decides which of the closest faces is returned;
 // the distance is the same.
-using TreeKernel = CGAL::Simple_cartesian<double>;
-using TreePoint = TreeKernel::Point_3;
-
-TreePoint tree_point(const Point& p) { return TreePoint(p.x(), p.y(), p.z()); }
-
-struct TreePointMap {
-  using key_type = Vertex;
-  using value_type = TreePoint;
-  using reference = TreePoint;
-  using category = boost::readable_property_map_tag;
-  const Mesh* mesh = nullptr;
-  friend TreePoint get(const TreePointMap& map, Vertex v) { return tree_point(map.mesh->point(v)); }
-};
-
-using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, TreePointMap, CGAL::Tag_true /* one mesh */,
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, PlainPointMap, CGAL::Tag_true /* one mesh */,
                                                            CGAL::Tag_false /* no cached triangle */>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<TreeKernel, Primitive>>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<PlainKernel, Primitive>>;
 
 // Face samples are measured in chunks of this size: small enough to bound memory
 // on huge meshes, large enough to keep every core busy.
@@ -85,7 +71,7 @@ struct Hit {
 };
 
 Hit closest(const Tree& tree, const Point& p) {
-  const TreePoint query = tree_point(p);
+  const PlainPoint query = plain_point(p);
   const auto [q, face] = tree.closest_point_and_primitive(query);
   return {std::sqrt(CGAL::squared_distance(query, q)), face};
 }
@@ -436,7 +422,7 @@ DistanceStats symmetric_stats(const Direction& a, const Direction& b) {
 // Built and accelerated up front: both are otherwise done lazily by the first
 // query, which would serialise the parallel loop behind a lock.
 void prepare(Tree& tree, const Mesh& mesh) {
-  tree.insert(faces(mesh).first, faces(mesh).second, mesh, TreePointMap{&mesh});
+  tree.insert(faces(mesh).first, faces(mesh).second, mesh, PlainPointMap{&mesh});
   tree.build();
   tree.accelerate_distance_queries();
 }

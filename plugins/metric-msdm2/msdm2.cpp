@@ -4,7 +4,6 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -24,6 +23,7 @@
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
+#include "plain_points.h"
 #include "sphere_walk.h"
 #include "surface_graph.h"
 
@@ -35,26 +35,14 @@ namespace {
 // inexact predicates decide which of two faces sharing the closest edge or vertex
 // is returned, and the interpolated curvature depends on that face. With our
 // exact-predicate kernel the armadillo pairs differ from MEPP2 by ~7e-6.
-using MatchKernel = CGAL::Simple_cartesian<double>;
-using MatchPoint = MatchKernel::Point_3;
+using MatchKernel = PlainKernel;
+using MatchPoint = PlainPoint;
 using MatchVector = MatchKernel::Vector_3;
-
-MatchPoint match_point(const Point& p) { return MatchPoint(p.x(), p.y(), p.z()); }
-
-// The mesh's points, read in the matching kernel.
-struct MatchPointMap {
-  using key_type = Vertex;
-  using value_type = MatchPoint;
-  using reference = MatchPoint;
-  using category = boost::readable_property_map_tag;
-  const Mesh* mesh = nullptr;
-  friend MatchPoint get(const MatchPointMap& map, Vertex v) { return match_point(map.mesh->point(v)); }
-};
 
 // The triangles are cached in the primitives (CacheDatum): bounding boxes and
 // distance tests then read them instead of walking halfedges, at 72 bytes more per
 // face (180 MB at 2.5M faces).
-using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, MatchPointMap, CGAL::Tag_true /* one mesh */,
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, PlainPointMap, CGAL::Tag_true /* one mesh */,
                                                            CGAL::Tag_true /* cache the triangle */>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<MatchKernel, Primitive>>;
 
@@ -122,10 +110,10 @@ std::vector<Face> faces_in_space_order(const Mesh& mesh) {
 // which tied face comes back; the geometric rule does not depend on it.
 void build_tree(Tree& tree, const Mesh& mesh, Msdm2Ties ties) {
   if (ties == Msdm2Ties::Mepp2) {
-    tree.insert(faces(mesh).first, faces(mesh).second, mesh, MatchPointMap{&mesh});
+    tree.insert(faces(mesh).first, faces(mesh).second, mesh, PlainPointMap{&mesh});
   } else {
     const std::vector<Face> sorted = faces_in_space_order(mesh);
-    tree.insert(sorted.begin(), sorted.end(), mesh, MatchPointMap{&mesh});
+    tree.insert(sorted.begin(), sorted.end(), mesh, PlainPointMap{&mesh});
   }
   // Both built now: otherwise lazily by the first query, behind a lock.
   tree.build();
@@ -193,7 +181,7 @@ class FacePicker {
  private:
   static constexpr double kTolerance = 1e-9;  // relative: barycentric coordinates, distances / edge length
 
-  MatchPoint point(Vertex v) const { return match_point(mesh_.point(v)); }
+  MatchPoint point(Vertex v) const { return plain_point(mesh_.point(v)); }
 
   MatchKernel::Triangle_3 triangle(Face f) const {
     const Halfedge h = mesh_.halfedge(f);
@@ -274,7 +262,7 @@ Matching match_onto(const Mesh& walked, const SurfaceGraph& walked_graph, const 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const Point& p = walked.point(handles[walked_graph.mesh_index[i]]);
-      const MatchPoint query = match_point(p);
+      const MatchPoint query = plain_point(p);
       const auto [q, found] = tree.closest_point_and_primitive(query);
       const Face face = picker.pick(query, q, found, walked_graph.mesh_index[i]);
       const Halfedge h = target.halfedge(face);
