@@ -11,7 +11,9 @@
 
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
+#include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
+#include "meshqa/result.h"
 
 namespace meshqa {
 namespace {
@@ -216,11 +218,21 @@ RwpsnrResult elementwise_variant(const Points& x, const Points& y, Progress& pro
   return r;
 }
 
+// Why dx_max came out 0: the vertices coincide, or the mesh is so small that the
+// squares of its extent are below the smallest double (the formula is not scale-free).
+std::string no_extent(const Mesh& reference) {
+  const double side = max_dimension(reference);
+  if (side > 0)
+    return "3DrwPSNR: the reference mesh is too small for its formula (largest side " + format_number(side) +
+           "): the squares of its coordinates are below the smallest double";
+  return "3DrwPSNR: the reference mesh has zero extent (all vertices coincide)";
+}
+
 RwpsnrResult invariant_variant(const Mesh& reference, const Points& x, const Points& y) {
   RwpsnrResult r;
   CGAL::Bbox_3 box = CGAL::bbox_3(reference.points().begin(), reference.points().end());
   const double diagonal = norm(box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin());
-  if (!(diagonal > 0)) throw Error("3DrwPSNR: the reference mesh has zero extent (all vertices coincide)");
+  if (!(diagonal > 0)) throw Error(no_extent(reference));
   double c[3] = {0, 0, 0};
   for (const auto& p : x)
     for (int k = 0; k < 3; ++k) c[k] += p[k];
@@ -277,7 +289,7 @@ RwpsnrResult compute_3drwpsnr(const Mesh& reference, const Mesh& distorted, cons
       r = invariant_variant(reference, x, y);
       break;
   }
-  if (!(r.dx_max > 0)) throw Error("3DrwPSNR: the reference mesh has zero extent (all vertices coincide)");
+  if (!(r.dx_max > 0)) throw Error(no_extent(reference));
   double sum = 0;
   for (double e : r.per_vertex) sum += e * e;
   r.mse = sum / static_cast<double>(r.per_vertex.size());
