@@ -225,6 +225,8 @@ int run_sweep_command(PluginRegistry& registry, const Arguments& args) {
 
   ProgressBar bar(args.quiet());
   Progress progress(bar.sink());
+  if (args.flag("in-process") && args.value("time-limit"))
+    throw UsageError("meshqa sweep: --time-limit stops a job's own process; drop --in-process");
   if (!args.flag("in-process")) options.run_elsewhere = child_runner(args, options, progress);
   install_interrupt_handler(progress);
   const SweepResult result = run_sweep(plan, shard_jobs(plan, shard.index, shard.count), registry, options, progress);
