@@ -258,13 +258,21 @@ ordered_json repairs_json(const LoadReport& report) {
 
 }  // namespace
 
+namespace {
+
+void warn_about_load(const std::string& file, const LoadReport& report) {
+  if (!report.summary().empty())
+    std::fprintf(stderr, "meshqa: warning: %s: %s\n", file.c_str(), report.summary().c_str());
+}
+
+}  // namespace
+
 Mesh load_mesh(const Arguments& args, const std::string& file, ReadOptions options, LoadReport* report) {
   LoadReport local;
   options.strict = args.flag("strict");
   options.report = report ? report : &local;
   Mesh mesh = read_mesh(file, options);
-  if (!options.report->summary().empty())
-    std::fprintf(stderr, "meshqa: warning: %s: %s\n", file.c_str(), options.report->summary().c_str());
+  warn_about_load(file, *options.report);
   return mesh;
 }
 
@@ -362,9 +370,7 @@ MeshPair read_pair(const Arguments& args, std::size_t first) {
   for (const std::exception_ptr& error : errors)
     if (error) std::rethrow_exception(error);
   for (std::size_t i = 0; i < 2; ++i)  // after both loaded, so that the warnings come in order
-    if (!reports[i].summary().empty())
-      std::fprintf(stderr, "meshqa: warning: %s: %s\n", args.positionals[first + i].c_str(),
-                   reports[i].summary().c_str());
+    warn_about_load(args.positionals[first + i], reports[i]);
   return {std::move(*meshes[0]), std::move(*meshes[1]), {std::move(reports[0]), std::move(reports[1])}};
 }
 

@@ -192,10 +192,7 @@ bool is_off_keyword(std::string_view token) {
 }
 
 bool is_binary_stl_size(std::string_view data) {
-  if (data.size() < 84) return false;
-  std::uint64_t count = 0;
-  for (int i = 3; i >= 0; --i) count = (count << 8) | static_cast<unsigned char>(data[80 + i]);
-  return 84 + 50 * count == data.size();
+  return data.size() >= 84 && 84 + 50 * stl_triangle_count(data) == data.size();
 }
 
 bool looks_like_ascii_stl(std::string_view data) {
