@@ -6,6 +6,7 @@
 #include "meshqa/error.h"
 #include "meshqa/progress.h"
 #include "meshqa/registry.h"
+#include "plugin_internal.h"
 
 namespace meshqa {
 
@@ -46,7 +47,7 @@ Evaluation evaluate_one(const Mesh& reference, const Mesh& distorted, const Metr
   }
   try {
     e.parameters = resolve_parameters(request.metric->parameters(), &reference, request.parameters);
-    e.result = run_metric(*request.metric, reference, distorted, e.parameters, progress, labels);
+    e.result = detail::run_metric_checked(*request.metric, reference, distorted, e.parameters, progress, labels);
     e.status = EvaluationStatus::Done;
   } catch (const Cancelled&) {
     e.status = EvaluationStatus::Cancelled;

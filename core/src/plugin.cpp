@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "meshqa/plugin.h"
 
+#include "plugin_internal.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -156,6 +158,13 @@ MetricResult run_metric(const Metric& metric, const Mesh& reference, const Mesh&
                         Progress& progress, const PairLabels& labels) {
   if (auto reason = unmet_requirement(metric.info(), reference, distorted, labels))
     throw PreconditionError(metric.info().id + ": " + *reason);
+  return detail::run_metric_checked(metric, reference, distorted, params, progress, labels);
+}
+
+namespace detail {
+
+MetricResult run_metric_checked(const Metric& metric, const Mesh& reference, const Mesh& distorted,
+                                const ParamValues& params, Progress& progress, const PairLabels& labels) {
   auto start = std::chrono::steady_clock::now();
   MetricResult result;
   try {
@@ -172,4 +181,5 @@ MetricResult run_metric(const Metric& metric, const Mesh& reference, const Mesh&
   return result;
 }
 
+}  // namespace detail
 }  // namespace meshqa
