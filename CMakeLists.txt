@@ -24,11 +24,22 @@ option(MESHQA_BUILD_VIEWER "Build the Qt/OpenGL desktop viewer" ON)
 option(MESHQA_BUILD_PYTHON "Build the Python module (when python3-dev, pybind11-dev and numpy are found)" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer over everything built. Meant for
 # a build without the viewer and the Python module (a sanitized library cannot be
-# loaded into an unsanitized Python); see docs/hardening.md.
+# loaded into an unsanitized Python); see docs/input.md.
 option(MESHQA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(MESHQA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets (tests/fuzz) instead of their replay-only builds; needs clang
+# (clang++-14 and libclang-rt-14-dev on Debian 12). Everything is instrumented for
+# coverage, so that the fuzzer sees into the core library too.
+option(MESHQA_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
+set(MESHQA_FUZZ_SECONDS 20 CACHE STRING "How long ctest runs each fuzz target when MESHQA_FUZZ is on")
+if(MESHQA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MESHQA_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)

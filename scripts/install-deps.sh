@@ -13,6 +13,7 @@ packages=(
   python3-numpy python3-pandas python3-scipy python3-matplotlib python3-pytest
   python3-distributed slurm-wlm munge          # sweeps on Dask and Slurm (and their tests)
   clang-format-14 clang-tidy-14 doxygen   # the format check, the linter, the API reference
+  clang-14 libclang-rt-14-dev             # the sanitized build and the fuzz targets
 )
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"

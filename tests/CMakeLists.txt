@@ -61,6 +61,9 @@ add_test(NAME cli_end_to_end
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh" "$<TARGET_FILE:meshqa>" "${MESHQA_TEST_DATA_DIR}"
     "${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins/faulty")
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
+if(MESHQA_SANITIZE)
+  set_tests_properties(cli_end_to_end PROPERTIES ENVIRONMENT "MESHQA_TEST_SANITIZED=1")
+endif()
 
 # Files as exporters write them: repaired and reported on load, or refused.
 add_test(NAME cli_real_world_files
@@ -130,3 +133,7 @@ meshqa_add_test_executable(test_results_table
 meshqa_add_test_executable(test_msdm
   SOURCES test_msdm.cpp test_meshes.cpp
   LIBRARIES meshqa_curvature meshqa_msdm meshqa_msdm2 meshqa_smoothing GTest::gtest_main)
+
+# Fuzz targets: replayed on their seeds and past findings here, fuzzed for a bounded
+# time when MESHQA_FUZZ is on.
+add_subdirectory(fuzz)

@@ -619,6 +619,19 @@ TEST_F(MeshIo, QuadWhenTrianglesRequired) {
   EXPECT_FALSE(is_triangle_mesh(mesh));
 }
 
+TEST_F(MeshIo, PolygonFoldedInProjectionIsTriangulatedSoundly) {
+  // Corners 4, 0 and 1 lie on one line and the outline doubles back along it: a
+  // projected Delaunay triangulation of this pentagon loses a triangle and leaves
+  // broken halfedge links behind (found by fuzzing the STL target).
+  const fs::path file = write("fold.off", "OFF\n5 1 0\n0 -2 0\n0 0 0\n1 0 0\n3 0 1\n0 1 0\n5 0 1 2 3 4\n");
+  Mesh triangles;
+  const LoadReport report = repaired(file, triangles);
+  EXPECT_EQ(report.summary(), "triangulated 1 polygon");
+  EXPECT_TRUE(triangles.is_valid(false));
+  EXPECT_EQ(triangles.number_of_faces(), 3u);
+  EXPECT_TRUE(is_triangle_mesh(triangles));
+}
+
 TEST_F(MeshIo, NonManifoldEdge) {
   const fs::path file = write("nm.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
   expect_read_error(file, "face 2 makes a non-manifold edge or vertex", strict());
@@ -858,6 +871,36 @@ TEST_F(MeshIo, HugeSparseFilesAreRefusedFromTheirStart) {
   expect_read_error(obj, "not a text file: a NUL byte at offset 0");
   expect_read_error(off, "not a text file: a NUL byte at offset 18");
   EXPECT_LT(peak_rss_kb() - before, 100 * 1024) << "KiB more at peak";
+}
+
+TEST_F(MeshIo, BytesInMemoryReadLikeTheFile) {
+  const std::string off = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 2\n";
+  const fs::path file = write("quad.off", off);
+  LoadReport from_file;
+  LoadReport from_memory;
+  ReadOptions options;
+  options.report = &from_file;
+  const Mesh a = read_mesh(file, options);
+  options.report = &from_memory;
+  const Mesh b = read_mesh_from_memory(off, "upload.off", options);
+  EXPECT_EQ(a.number_of_vertices(), b.number_of_vertices());
+  EXPECT_EQ(a.number_of_faces(), b.number_of_faces());
+  EXPECT_EQ(from_file.summary(), from_memory.summary());
+  EXPECT_FALSE(from_memory.repairs.empty());
+
+  // The name decides where the content does not, and is the one in messages.
+  EXPECT_EQ(read_mesh_from_memory("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "a.obj").number_of_faces(), 1u);
+  const auto message = [](std::string_view bytes, const char* name) {
+    try {
+      read_mesh_from_memory(bytes, name);
+    } catch (const FileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("", "empty.off"), "empty.off: empty file");
+  EXPECT_EQ(message(std::string(100, '\0'), "zeros.ply"), "zeros.ply: bad magic: expected 'ply' on the first line");
+  EXPECT_EQ(message("OFF\n3 1 0\n0 0 0\n1 0 0\n", "cut.off").rfind("cut.off: ", 0), 0u);
 }
 
 // A process id that no process has now: the largest that /proc does not list.

@@ -25,6 +25,7 @@ set(viewer_qt_sources
   src/param_form.cpp
   src/save_file.cpp
   src/session.cpp
+  src/session_read.cpp
   src/smoothing_panel.cpp
 )
 add_library(meshqa_viewer_lib STATIC ${viewer_mesh_sources} ${viewer_qt_sources})

@@ -59,7 +59,7 @@ class SpecReader {
     ordered_json j;
     try {
       j = ordered_json::parse(text);
-    } catch (const ordered_json::parse_error& e) {
+    } catch (const ordered_json::exception& e) {  // parse_error, or out_of_range for a number too large
       throw SpecError({source_ + ": not valid JSON: " + e.what()});
     }
     if (!j.is_object()) throw SpecError({source_ + ": the spec must be a JSON object, not " + kind_of(j)});

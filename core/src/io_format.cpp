@@ -77,8 +77,6 @@ std::string_view first_token(std::string_view data) {
   return tokens.next();
 }
 
-constexpr std::size_t kHeadBytes = std::size_t{64} * 1024;
-
 std::uint64_t stl_triangle_count(std::string_view head) {
   std::uint64_t count = 0;
   for (int i = 3; i >= 0; --i) count = (count << 8) | static_cast<unsigned char>(head[80 + i]);
@@ -92,8 +90,8 @@ void check_text(std::string_view text, const fs::path& file) {
     fail(file, "not a text file: a NUL byte at offset " + std::to_string(nul) + " (binary data, or a sparse file)");
 }
 
-// What the readers would refuse at the start anyway, decided from the first bytes
-// and the size: a file that is no mesh is not read whole first.
+}  // namespace
+
 void check_start(std::string_view head, std::uintmax_t size, const fs::path& file) {
   const bool binary_stl = size >= 84 && head.size() >= 84 && 84 + 50 * stl_triangle_count(head) == size;
   if (starts_with(head, kUtf8Bom) && !binary_stl) head.remove_prefix(kUtf8Bom.size());
@@ -121,8 +119,6 @@ void check_start(std::string_view head, std::uintmax_t size, const fs::path& fil
                    (size < expected ? "only " : "") + std::to_string(size) + " bytes");
   }
 }
-
-}  // namespace
 
 void fail(const fs::path& file, const std::string& problem) { throw FileError(file, problem); }
 

@@ -17,6 +17,12 @@ namespace meshqa::detail {
 // The whole file in memory. Throws "cannot open", "cannot read" or "empty file".
 std::string read_whole_file(const std::filesystem::path& file);
 
+// Refuses, from the first bytes and the whole size, data that the readers would
+// refuse at the start anyway, so that a huge file that is no mesh is not read whole.
+void check_start(std::string_view head, std::uintmax_t size, const std::filesystem::path& file);
+// How much of the start check_start() needs.
+inline constexpr std::size_t kHeadBytes = std::size_t{64} * 1024;
+
 // The format to read, from the content where it tells (PLY magic, OFF keyword,
 // binary STL size) and from the extension otherwise. Reports PlyAscii for either
 // PLY flavour: the PLY reader finds the flavour in the header.

@@ -134,7 +134,12 @@ bool triangulate(Mesh& mesh, LoadReport& report) {
   for (const Face f : mesh.faces())
     if (mesh.degree(f) > 3) ++polygons;
   if (polygons == 0) return true;
-  if (!PMP::triangulate_faces(mesh)) return false;
+  // Not the projected constrained Delaunay triangulation (CGAL's default): on a
+  // polygon that folds back on itself in projection it links halfedges wrongly and
+  // returns success. Hole filling builds each polygon's triangles from its corners
+  // alone, so the halfedge structure stays sound; quads are split either way.
+  if (!PMP::triangulate_faces(mesh, CGAL::parameters::use_delaunay_triangulation(false))) return false;
+  if (!mesh.is_valid(false)) return false;
   report.add("triangulated_polygons", polygons);
   return true;
 }

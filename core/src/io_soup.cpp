@@ -164,8 +164,7 @@ Mesh build_mesh(PolygonSoup soup, const fs::path& file, const ReadOptions& optio
   return std::move(built.mesh);
 }
 
-PolygonSoup read_soup(const fs::path& file) {
-  const std::string data = detail::read_whole_file(file);
+PolygonSoup read_soup(std::string_view data, const fs::path& file) {
   const MeshFormat format = detail::detect_format(data, file);
   std::string_view text = data;
   if (format != MeshFormat::StlBinary && detail::starts_with(text, kUtf8Bom)) text.remove_prefix(kUtf8Bom.size());
@@ -216,7 +215,7 @@ void check_soup(const PolygonSoup& soup, const fs::path& file) {
 }  // namespace detail
 
 PolygonSoup read_polygon_soup(const fs::path& file) {
-  return guarded(file, [&] { return read_soup(file); });
+  return guarded(file, [&] { return read_soup(detail::read_whole_file(file), file); });
 }
 
 Mesh mesh_from_soup(const PolygonSoup& soup, const fs::path& file, const ReadOptions& options) {
@@ -227,7 +226,15 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const fs::path& file, const ReadOpt
 }
 
 Mesh read_mesh(const fs::path& file, const ReadOptions& options) {
-  return guarded(file, [&] { return build_mesh(read_soup(file), file, options); });
+  return guarded(file, [&] { return build_mesh(read_soup(detail::read_whole_file(file), file), file, options); });
+}
+
+Mesh read_mesh_from_memory(std::string_view bytes, const fs::path& name, const ReadOptions& options) {
+  return guarded(name, [&] {
+    if (bytes.empty()) detail::fail(name, "empty file");
+    detail::check_start(bytes.substr(0, detail::kHeadBytes), bytes.size(), name);
+    return build_mesh(read_soup(bytes, name), name, options);
+  });
 }
 
 }  // namespace meshqa

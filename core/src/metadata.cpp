@@ -95,6 +95,11 @@ ParamSpec parameter_from_json(const ordered_json& p) {
   if (p.contains("max")) s.max = p.at("max").get<double>();
   if (p.contains("choices")) s.choices = p.at("choices").get<std::vector<std::string>>();
   s.unit = p.value("unit", "");
+  // What the dialogs, flags and specs generated from it rely on.
+  if (s.name.empty()) throw Error("a parameter has no name");
+  if (s.type == ParamType::Choice && s.choices.empty()) throw Error("parameter '" + s.name + "' has no choices");
+  if (s.min && s.max && !(*s.min <= *s.max)) throw Error("parameter '" + s.name + "' has a minimum above its maximum");
+  if (s.default_description.empty()) check_value(s, s.default_value);
   return s;
 }
 
@@ -132,6 +137,7 @@ PluginDescription plugin_from_json(const ordered_json& j) {
   d.is_metric = kind == "metric";
   MetricInfo& i = d.info;
   i.id = j.at("id").get<std::string>();
+  if (i.id.empty()) throw Error("a plugin has no id");
   i.name = j.at("name").get<std::string>();
   i.version = j.at("version").get<std::string>();
   i.description = j.value("description", "");

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # End-to-end checks of the meshqa command on the bundled sample meshes.
 # usage: test_cli.sh MESHQA_EXECUTABLE DATA_DIR [FAULTY_PLUGIN_DIR]
+# With MESHQA_TEST_SANITIZED=1 (a sanitized build, which has no Python module) the
+# plots and correlations, which run in the module, and the sweep whose jobs crash
+# and run out of memory on purpose (AddressSanitizer catches the signals and
+# reserves more memory than the limit) are left out.
 set -u
 meshqa=$1
 data=$2
 faulty=${3:-}
+sanitized=${MESHQA_TEST_SANITIZED:-0}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -127,6 +132,7 @@ cut -d, -f1-7 "$work/sweep/results.csv" | sort >"$work/a"
 cut -d, -f1-7 "$work/merged/results.csv" | sort >"$work/b"
 cmp -s "$work/a" "$work/b" && pass || fail "merged shards differ from the single run"
 expect_error bad-shard "--shard" "$meshqa" sweep "$spec" --out "$work/x" --shard 3/2
+if [ "$sanitized" = 0 ]; then  # plots and correlations (the Python module)
 expect_ok plot-png "$meshqa" plot "$work/sweep/results.csv" -o "$work/plot.png"
 head -c 8 "$work/plot.png" | grep -q PNG && pass || fail "plot.png is not a PNG"
 expect_ok plot-svg "$meshqa" plot "$work/sweep/results.json" -o "$work/plot.svg" --normalise
@@ -158,6 +164,7 @@ sys.exit(1)
 PY
 expect_ok correlate-json "$meshqa" correlate "$work/sweep/results.csv" "$work/mos.csv" --json
 /usr/bin/python3 -c 'import json,sys; rows=json.load(open(sys.argv[1])); sys.exit(0 if rows and "plcc_low" in rows[0] else 1)' "$work/out" && pass || fail "correlate --json"
+fi
 
 # SIGTERM while a large mesh is being saved: the temporary is deleted, the process
 # ends by the signal, and no half-written target appears. (When the save is done
@@ -198,6 +205,7 @@ if [ -n "$faulty" ]; then
     "$meshqa" metric fixture-throws_int "$bunny" "$bunny"
   # A sweep runs each job in a child process: a crash, an abort, a hang past the time
   # limit and an allocation past the memory limit fail only their own rows.
+  if [ "$sanitized" = 0 ]; then  # the sweep with crashing jobs
   cp "$faulty"/fixture_plugin_{segfault,abort,hangs,hogs_memory}.so "$work/faulty/"
   cat >"$work/faults.json" <<JSON
 {"name": "faults", "models": [{"name": "bunny", "file": "$(cd "$(dirname "$bunny")" && pwd)/$(basename "$bunny")"}],
@@ -216,6 +224,7 @@ JSON
   [ ! -e "$work/faults/.jobs" ] && pass || fail "the sweep left its job folders behind"
   "$meshqa" sweep "$work/faults.json" -o "$work/faults" --time-limit 2 --max-memory 2G >"$work/out" 2>"$work/err"
   grep -qF "rms: 6.36501" "$work/err" && grep -qF "(cached)" "$work/err" && pass || fail "rerun: rms not cached"
+  fi
   unset MESHQA_PLUGIN_PATH
 fi
 

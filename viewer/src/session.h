@@ -4,6 +4,7 @@
 // pair, the camera and the display settings, as one JSON file.
 #pragma once
 
+#include <QByteArray>
 #include <QJsonObject>
 #include <QString>
 #include <map>
@@ -16,6 +17,8 @@
 namespace meshqa::viewer {
 
 constexpr int kSessionFormat = 1;
+
+inline const char* session_role_key(Role role) { return role == Role::Reference ? "reference" : "distorted"; }
 
 struct SessionState {
   const Document* document = nullptr;
@@ -43,6 +46,8 @@ QJsonObject session_json(const SessionState& state);
 // Atomic write; false with the reason on failure.
 bool write_session(const QString& file, const SessionState& state, QString* error);
 std::optional<QJsonObject> read_session(const QString& file, QString* error);
+// The same for the file's bytes; `file` names them in the error.
+std::optional<QJsonObject> parse_session(const QByteArray& bytes, const QString& file, QString* error);
 
 std::vector<SessionModel> session_models(const QJsonObject& session);
 // A side of the comparison with the model given by its position in the file.

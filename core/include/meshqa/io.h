@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meshqa/export.h"
@@ -85,6 +86,12 @@ struct ReadOptions {
 // triangles are required. Each change is counted in options.report; with
 // options.strict the first problem is refused instead.
 MESHQA_CORE_EXPORT Mesh read_mesh(const std::filesystem::path& file, const ReadOptions& options = {});
+
+// The same for a file's bytes already in memory (an upload, an archive member):
+// `name` gives the extension where the content does not tell the format, and names
+// the data in error messages.
+MESHQA_CORE_EXPORT Mesh read_mesh_from_memory(std::string_view bytes, const std::filesystem::path& name,
+                                              const ReadOptions& options = {});
 
 // Reads a file into a polygon soup without building topology (still validated for
 // syntax, counts, indices and finiteness).
