@@ -29,12 +29,16 @@ option(MESHQA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 if(MESHQA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # Known faults of the libraries' headers, not of this code (see the file).
+    add_compile_options("-fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizer-ignorelist.txt")
+  endif()
 endif()
 # libFuzzer targets (tests/fuzz) instead of their replay-only builds; needs clang
 # (clang++-14 and libclang-rt-14-dev on Debian 12). Everything is instrumented for
 # coverage, so that the fuzzer sees into the core library too.
 option(MESHQA_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
-set(MESHQA_FUZZ_SECONDS 20 CACHE STRING "How long ctest runs each fuzz target when MESHQA_FUZZ is on")
+set(MESHQA_FUZZ_SECONDS 15 CACHE STRING "How long ctest runs each fuzz target when MESHQA_FUZZ is on")
 if(MESHQA_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MESHQA_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++-14")

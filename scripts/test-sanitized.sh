@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# Runs, in the build of scripts/build-sanitized.sh, the tests that need neither the
-# Python module nor an install: the C++ suites, the CLI end to end, the real-world
-# files, and every fuzz target for MESHQA_FUZZ_SECONDS (20 s unless configured).
+# Runs the tests of the build of scripts/build-sanitized.sh: those that need neither
+# the Python module nor an install (the C++ suites, the CLI end to end, the
+# real-world files) and every fuzz target for MESHQA_FUZZ_SECONDS. With --checks,
+# the host's suites and the fuzz targets only (what CI runs; see --checks there).
 set -eu
 cd "$(dirname "$0")/.."
-ctest --test-dir build-sanitized --output-on-failure -j "$(nproc)" -E '^(python_|cluster_|sdk_|bench_)'
+if [ "${1:-}" = "--checks" ]; then
+  ctest --test-dir build-sanitized --output-on-failure -j "$(nproc)" -L 'host|fuzz'
+else
+  ctest --test-dir build-sanitized --output-on-failure -j "$(nproc)" -E '^(python_|cluster_|sdk_|bench_)'
+fi

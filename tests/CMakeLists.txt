@@ -2,8 +2,10 @@ include(GoogleTest)
 
 set(MESHQA_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# LABELS host: the suites of the host itself (I/O, registry, sweeps, plugins through
+# the registry, degenerate geometry), which CI also runs in the sanitized build.
 function(meshqa_add_test_executable name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest)
   target_compile_definitions(${name} PRIVATE
@@ -12,25 +14,32 @@ function(meshqa_add_test_executable name)
     MESHQA_FIXTURE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
   meshqa_set_warnings(${name})
   meshqa_use_pch(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+  endif()
 endfunction()
 
 # Core: I/O, checks, parameters, results.
 meshqa_add_test_executable(test_core
   SOURCES test_io.cpp test_mesh_check.cpp test_parameters.cpp test_result.cpp test_binding.cpp test_progress.cpp
     test_evaluation.cpp test_meshes.cpp
-  LIBRARIES meshqa::core GTest::gtest_main)
+  LIBRARIES meshqa::core GTest::gtest_main
+  LABELS host)
 
 # Experiments: content-keyed cache, failures, spec validation, corpora.
 meshqa_add_test_executable(test_sweep
   SOURCES test_sweep.cpp test_meshes.cpp qt_test_main.cpp
-  LIBRARIES meshqa::core Qt6::Core)
+  LIBRARIES meshqa::core Qt6::Core
+  LABELS host)
 add_dependencies(test_sweep meshqa_plugins)
 
 # Every plugin module the build makes, loaded through the registry.
 meshqa_add_test_executable(test_plugins
   SOURCES test_plugins.cpp test_meshes.cpp qt_test_main.cpp
-  LIBRARIES meshqa::core Qt6::Core)
+  LIBRARIES meshqa::core Qt6::Core
+  LABELS host)
 add_dependencies(test_plugins meshqa_plugins)
 
 # Every metric on degenerate and extreme geometry; each case under a time limit.
@@ -40,7 +49,7 @@ target_compile_definitions(test_degenerate PRIVATE MESHQA_PLUGIN_DIR="${MESHQA_P
   MESHQA_TEST_DATA_DIR="${MESHQA_TEST_DATA_DIR}")
 meshqa_set_warnings(test_degenerate)
 meshqa_use_pch(test_degenerate)
-gtest_discover_tests(test_degenerate DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+gtest_discover_tests(test_degenerate DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120 LABELS host)
 add_dependencies(test_degenerate meshqa_plugins)
 
 # Algorithms, called directly (no plugin loading).
@@ -52,7 +61,8 @@ meshqa_add_test_executable(test_algorithms
 add_subdirectory(fixtures)
 meshqa_add_test_executable(test_registry
   SOURCES test_registry.cpp qt_test_main.cpp
-  LIBRARIES meshqa::core Qt6::Core)
+  LIBRARIES meshqa::core Qt6::Core
+  LABELS host)
 add_dependencies(test_registry meshqa_plugin_laplacian meshqa_plugin_3drwpsnr meshqa_plugin_geometric
   fixture_plugin_future fixture_plugin_cgal)
 
@@ -68,7 +78,8 @@ endif()
 # Files as exporters write them: repaired and reported on load, or refused.
 add_test(NAME cli_real_world_files
   COMMAND Python3::Interpreter -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_real_world.py")
-set_tests_properties(cli_real_world_files PROPERTIES TIMEOUT 300 ENVIRONMENT "MESHQA_CLI=$<TARGET_FILE:meshqa>")
+set_tests_properties(cli_real_world_files PROPERTIES TIMEOUT 300 LABELS host
+  ENVIRONMENT "MESHQA_CLI=$<TARGET_FILE:meshqa>")
 
 # The MSDM2 benchmark script, once per timing: it fails when a value leaves MEPP2's by
 # more than 2e-4 (the times it prints are not checked).
@@ -137,3 +148,9 @@ meshqa_add_test_executable(test_msdm
 # Fuzz targets: replayed on their seeds and past findings here, fuzzed for a bounded
 # time when MESHQA_FUZZ is on.
 add_subdirectory(fuzz)
+
+# What the tests labelled host and fuzz need: CI builds just this in the sanitized
+# tree (scripts/build-sanitized.sh --checks), for time.
+add_custom_target(meshqa_host_checks DEPENDS meshqa meshqa_plugins test_core test_sweep test_plugins
+  test_degenerate test_registry fuzz_read_off fuzz_read_ply fuzz_read_obj fuzz_read_stl fuzz_spec fuzz_metadata
+  fuzz_session)

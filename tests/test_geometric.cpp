@@ -238,6 +238,37 @@ TEST(GeometricDistance, RefusesBadInput) {
   EXPECT_THROW(vertex_displacement(sphere, test::sphere(2), progress), PreconditionError);
 }
 
+// Points against the unit square z = 0: straight above it, below it, beside it
+// (the closest point is on the edge x = 1) and on it.
+TEST(GeometricDistance, PointSetToSurfaceClosedForm) {
+  Mesh points;
+  for (const Point& p : {Point(0.5, 0.5, 0.3), Point(0.25, 0.75, -0.1), Point(2, 0.5, 0), Point(0.3, 0.6, 0)})
+    points.add_vertex(p);
+  Progress progress;
+  const PointSetDistance d = point_set_distance(test::grid(10, 1.0, 0.0), points, with_samples(1000), progress);
+  ASSERT_EQ(d.point_distance.size(), 4u);
+  EXPECT_NEAR(d.point_distance[0], 0.3, 1e-12);
+  EXPECT_NEAR(d.point_distance[1], 0.1, 1e-12);
+  EXPECT_NEAR(d.point_distance[2], 1.0, 1e-12);
+  EXPECT_NEAR(d.point_distance[3], 0.0, 1e-12);
+  EXPECT_NEAR(d.points_to_ref.max, 1.0, 1e-12);
+  EXPECT_EQ(d.points_to_ref.max_bound, d.points_to_ref.max);
+  EXPECT_NEAR(d.points_to_ref.min, 0.0, 1e-12);
+  EXPECT_NEAR(d.points_to_ref.mean, 1.4 / 4, 1e-12);
+  EXPECT_NEAR(d.points_to_ref.rms, std::sqrt(1.1 / 4), 1e-12);
+  EXPECT_EQ(d.points_to_ref.samples, 4u);
+
+  const MetricResult r = point_set_result(d);
+  EXPECT_EQ(r.headline().name, "hausdorff");
+  EXPECT_NEAR(r.headline().value, 1.0, 1e-12);
+  EXPECT_EQ(r.find("ref_to_dist_max"), nullptr);
+  ASSERT_NE(r.find_map("distance_to_reference"), nullptr);
+  EXPECT_EQ(r.find_map("distance_to_reference")->values, d.point_distance);
+
+  EXPECT_THROW(point_set_distance(points, points, with_samples(1000), progress), PreconditionError);
+  EXPECT_THROW(point_set_distance(test::grid(2, 1.0, 0.0), Mesh(), with_samples(1000), progress), PreconditionError);
+}
+
 TEST(GeometricDistance, ResultNamesHeadlineAndMaps) {
   const Mesh reference = test::grid(4);
   const Mesh distorted = test::grid(4, 1.0, 0.5);

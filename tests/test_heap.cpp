@@ -34,6 +34,13 @@ std::string flags_of_mapping(const void* address) {
 // Checks that a large block comes from the stretch marked for huge pages (the "hg"
 // flag), not that the kernel backs it with them: that depends on the machine.
 TEST(CliHeap, LargeArraysLandInHugePageHeap) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer has an allocator of its own";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer has an allocator of its own";
+#endif
+#endif
   if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
     GTEST_SKIP() << "this kernel has no transparent huge pages";
   meshqa::prepare_heap();

@@ -17,10 +17,11 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr Requirement kRequirements[] = {Requirement::TriangleMesh, Requirement::Manifold, Requirement::SameVertexCount,
-                                         Requirement::SameConnectivity, Requirement::FiniteCoordinates};
-constexpr const char* kRequirementNames[] = {"triangle-mesh", "manifold", "same-vertex-count", "same-connectivity",
-                                             "finite-coordinates"};
+constexpr Requirement kRequirements[] = {Requirement::TriangleMesh,      Requirement::Manifold,
+                                         Requirement::SameVertexCount,   Requirement::SameConnectivity,
+                                         Requirement::FiniteCoordinates, Requirement::DistortedMayBePoints};
+constexpr const char* kRequirementNames[] = {"triangle-mesh",     "manifold",           "same-vertex-count",
+                                             "same-connectivity", "finite-coordinates", "distorted-may-be-points"};
 constexpr FilterRole kRoles[] = {FilterRole::General, FilterRole::Smoothing, FilterRole::Distortion,
                                  FilterRole::Remeshing};
 

@@ -3,8 +3,10 @@
 
 #include "plugin_internal.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string_view>
 
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
@@ -29,6 +31,8 @@ const char* requirement_text(Requirement requirement) {
       return "meshes with the same connectivity";
     case Requirement::FiniteCoordinates:
       return "finite coordinates";
+    case Requirement::DistortedMayBePoints:
+      return "the distorted mesh may be a point set";
   }
   return "?";
 }
@@ -68,8 +72,20 @@ bool needs_surface(const PluginInfo& info) {
   return false;
 }
 
+// A point set stands in for the distorted mesh of a metric that says it may.
+bool points_accepted(const PluginInfo& info, const Mesh& mesh, const char* role) {
+  return mesh.number_of_faces() == 0 && std::string_view(role) == "distorted" &&
+         std::find(info.requirements.begin(), info.requirements.end(), Requirement::DistortedMayBePoints) !=
+             info.requirements.end();
+}
+
 std::optional<std::string> check_single(const PluginInfo& info, Requirement requirement, const Mesh& mesh,
                                         const char* role, const std::string& label) {
+  if (points_accepted(info, mesh, role)) {
+    if (requirement == Requirement::FiniteCoordinates && !has_finite_coordinates(mesh))
+      return named(role, label) + " has coordinates that are not finite numbers";
+    return std::nullopt;
+  }
   if (needs_surface(info) && mesh.number_of_faces() == 0)
     return named(role, label) + " is a point set (no faces), and " + info.id + " needs a surface";
   if (requirement == Requirement::TriangleMesh && !is_triangle_mesh(mesh))

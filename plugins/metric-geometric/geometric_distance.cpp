@@ -479,6 +479,56 @@ SurfaceDistance surface_distance(const Mesh& reference, const Mesh& distorted, c
   return out;
 }
 
+PointSetDistance point_set_distance(const Mesh& reference, const Mesh& points, const SurfaceDistanceParams& params,
+                                    Progress& progress) {
+  check_surface(reference, "reference");
+  if (!(surface_area(reference) > 0)) throw PreconditionError("Hausdorff distance: the reference mesh has no area");
+  if (points.number_of_vertices() == 0) throw PreconditionError("Hausdorff distance: the point set has no point");
+  progress.check_cancel();
+
+  PointSetDistance out;
+  out.bbox_diagonal = bbox_diagonal(reference);
+  progress.set_stage("building the search tree", 0.0, 0.05);
+  Tree tree;
+  prepare(tree, reference);
+  progress.set_stage("points to reference", 0.05, 1.0);
+  const std::vector<Vertex> vertices(points.vertices().begin(), points.vertices().end());
+  WorkCounter counter(progress, vertices.size());
+  out.point_distance.resize(vertices.size());
+  for_each_index(vertices.size(), params.parallel, counter,
+                 [&](std::size_t i) { out.point_distance[i] = closest(tree, points.point(vertices[i])).distance; });
+
+  Accumulator acc;
+  for (double d : out.point_distance) acc.add_face(d);
+  // Every point is measured, so the largest distance is exact: no refinement.
+  out.points_to_ref = stats_of(acc, Maximum{acc.max, acc.max, true});
+  out.points_to_ref.samples = vertices.size();
+  return out;
+}
+
+MetricResult point_set_result(const PointSetDistance& d) {
+  MetricResult r;
+  r.metric = "hausdorff";
+  const std::string unit = "mesh units";
+  const double diag = d.bbox_diagonal;
+  const DistanceStats& s = d.points_to_ref;
+  r.add("hausdorff", s.max, unit, "one-sided Hausdorff distance from the points to the reference surface");
+  r.add("hausdorff_relative", relative(s.max, diag), "", "hausdorff / reference bbox diagonal");
+  r.add("hausdorff_bound", s.max_bound, unit, "the same (every point is measured)");
+  r.add("mean", s.mean, unit, "mean distance of the points to the reference surface");
+  r.add("rms", s.rms, unit, "RMS distance of the points to the reference surface");
+  r.add("mean_relative", relative(s.mean, diag), "", "mean / reference bbox diagonal");
+  r.add("rms_relative", relative(s.rms, diag), "", "rms / reference bbox diagonal");
+  add_direction(r, "dist_to_ref", "from the distorted points to the reference surface", s, diag);
+  r.add("samples_dist", static_cast<double>(s.samples), "", "points of the distorted point set");
+  r.add("bbox_diagonal", diag, unit, "bounding-box diagonal of the reference");
+  r.notes.push_back("the distorted mesh is a point set: " + std::to_string(s.samples) +
+                    " points measured to the reference surface, each exactly; the other direction and the "
+                    "symmetric values are not defined for points");
+  r.maps.push_back({"distance_to_reference", MapDomain::Distorted, d.point_distance, unit});
+  return r;
+}
+
 MetricResult hausdorff_result(const SurfaceDistance& d) {
   MetricResult r;
   r.metric = "hausdorff";

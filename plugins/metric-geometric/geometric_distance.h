@@ -64,6 +64,26 @@ struct SurfaceDistance {
 SurfaceDistance surface_distance(const Mesh& reference, const Mesh& distorted, const SurfaceDistanceParams& params,
                                  Progress& progress);
 
+// Distances from the points of a point set (a mesh without faces: a scan) to a
+// reference surface, each measured exactly: the one direction defined between a
+// point set and a surface.
+struct PointSetDistance {
+  DistanceStats points_to_ref;         // every point counts once (samples = face_samples = points)
+  double bbox_diagonal = 0;            // of the reference
+  std::vector<double> point_distance;  // in vertex order
+};
+
+// \throw PreconditionError when the reference is not a triangle mesh with area, or
+//        the point set has no point.
+// \throw Cancelled when progress asks to stop.
+PointSetDistance point_set_distance(const Mesh& reference, const Mesh& points, const SurfaceDistanceParams& params,
+                                    Progress& progress);
+
+// The `hausdorff` metric's result for a point set: `hausdorff` is the one-sided
+// distance from the points to the reference surface, with the dist_to_ref_* values;
+// map distance_to_reference.
+MetricResult point_set_result(const PointSetDistance& d);
+
 // The `hausdorff` metric's result: headline `hausdorff` (symmetric, absolute), then
 // symmetric and per-direction scalars, *_relative variants, sample counts and the
 // diagonal; maps `distance_to_reference` (on the distorted mesh) and

@@ -43,6 +43,11 @@ const char* const kHausdorffHelp =
     "each reference vertex to the distorted surface. Isolated vertices get a value in the maps but do not\n"
     "count in the statistics.\n"
     "\n"
+    "Point sets. When the distorted file has vertices and no faces (a scan), each point is measured\n"
+    "exactly to the reference surface: hausdorff is then the one-sided distance from the points to the\n"
+    "reference, with mean, rms and dist_to_ref_* over the points (each counts once); the other direction\n"
+    "and the symmetric values are not defined. The reference must be a surface.\n"
+    "\n"
     "MeshLab. Its \"Hausdorff Distance\" filter measures one direction per run: Sampled Mesh = reference\n"
     "and Target Mesh = distorted corresponds to ref_to_dist_*, swapped to dist_to_ref_*. Its max is the\n"
     "largest sampled distance, so it can fall short of the true value, which ours brackets. Its mean\n"
@@ -81,7 +86,7 @@ std::shared_ptr<const Metric> hausdorff_metric() {
       "Surface-to-surface distances as in Metro and MeshLab's \"Hausdorff Distance\": one-sided and symmetric "
       "Hausdorff distance, mean and RMS distance, in both directions. Works between meshes of any connectivity.",
       kHausdorffHelp);
-  i.requirements = {Requirement::TriangleMesh, Requirement::FiniteCoordinates};
+  i.requirements = {Requirement::TriangleMesh, Requirement::FiniteCoordinates, Requirement::DistortedMayBePoints};
   // meshqa bench on bunny2503 and armadillo (2 cores): at least 100000 samples, so
   // small meshes cost a fixed 0.18 s.
   i.cost = 9.7;
@@ -104,6 +109,7 @@ std::shared_ptr<const Metric> hausdorff_metric() {
       .with_help("Seed of the face sampling; the same seed gives the same numbers.");
   return make_metric(
       i, p, scale_lengths([](const Mesh& ref, const Mesh& dist, const SurfaceDistanceParams& q, Progress& progress) {
+        if (dist.number_of_faces() == 0) return point_set_result(point_set_distance(ref, dist, q, progress));
         return hausdorff_result(surface_distance(ref, dist, q, progress));
       }));
 }

@@ -99,6 +99,22 @@ def test_point_sets_pair_by_vertex_order_and_are_refused_where_a_surface_is_need
     hausdorff = meshqa("metric", "hausdorff", str(points), str(moved))
     assert hausdorff.returncode == 1
     assert f"the reference mesh ({points}) is a point set (no faces), and hausdorff needs a surface" in hausdorff.stderr
+    msdm2 = meshqa("metric", "msdm2", str(CORPUS / "quad-cube.obj"), str(points))
+    assert msdm2.returncode == 1
+    assert f"the distorted mesh ({points}) is a point set (no faces), and msdm2 needs a surface" in msdm2.stderr
+
+
+def test_hausdorff_measures_a_point_set_to_a_reference_surface():
+    # Four points are corners of the unit cube, one is 0.2 inside it.
+    run = meshqa("metric", "hausdorff", str(CORPUS / "quad-cube.obj"), str(CORPUS / "points-only.ply"), "--json")
+    assert run.returncode == 0, run.stderr
+    scalars = json.loads(run.stdout)["scalars"]
+    assert scalars["hausdorff"] == pytest.approx(0.2, abs=1e-12)
+    assert scalars["mean"] == pytest.approx(0.04, abs=1e-12)
+    assert scalars["rms"] == pytest.approx((0.04 / 5) ** 0.5, abs=1e-12)
+    assert scalars["dist_to_ref_min"] == pytest.approx(0.0, abs=1e-12)
+    assert scalars["samples_dist"] == 5
+    assert not any(name.startswith("ref_to_dist") for name in scalars)
 
 
 def test_a_reordered_copy_is_refused_by_the_per_vertex_metrics(tmp_path):

@@ -23,7 +23,7 @@ class Progress;
 // Interface version. A change that breaks existing plugins bumps the major number
 // (and the IID in plugin_module.h); additions bump the minor number.
 constexpr int kInterfaceMajor = 2;
-constexpr int kInterfaceMinor = 1;  // 1: PluginInfo::memory
+constexpr int kInterfaceMinor = 2;  // 1: PluginInfo::memory; 2: Requirement::DistortedMayBePoints
 
 // What a plugin needs of its input; checked by the host before running, so that it
 // can explain a refusal instead of failing half-way.
@@ -33,6 +33,9 @@ enum class Requirement {
   SameVertexCount,    // metric: vertex j ↔ vertex j (as many vertices; the same faces where both have faces)
   SameConnectivity,   // metric: identical faces, vertex j ↔ vertex j
   FiniteCoordinates,  // every coordinate is a finite number
+  // metric: the distorted mesh may be a point set (vertices, no faces); the other
+  // requirements then hold for the reference only
+  DistortedMayBePoints,
 };
 
 MESHQA_CORE_EXPORT const char* requirement_text(Requirement requirement);
