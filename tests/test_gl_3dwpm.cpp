@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "gl.h"
@@ -346,6 +347,16 @@ TEST(Wpm, RefusesBadInput) {
   Progress progress;
   EXPECT_THROW(dihedral_roughness(bunny(), {0}, progress), ParameterError);
   EXPECT_THROW(smoothing_roughness(bunny(), {0.6307, -0.6732, 0}, progress), ParameterError);
+  // A mesh whose vertices all lie on its boundary: the smoothing moves none of them.
+  Mesh triangle;
+  triangle.add_face(triangle.add_vertex(Point(0, 0, 0)), triangle.add_vertex(Point(1, 0, 0)),
+                    triangle.add_vertex(Point(0, 1, 0)));
+  try {
+    smoothing_roughness(triangle, {0.6307, -0.6732, 5}, progress);
+    ADD_FAILURE() << "a mesh without interior vertices was measured";
+  } catch (const PreconditionError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs interior vertices"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Wpm, SameResultOnOneThread) {

@@ -188,6 +188,10 @@ double normal_offset(const Vec3& original, const Vec3& smoothed, const Vec3& nor
 
 Roughness clean_smoothing_roughness(const Mesh& mesh, const SmoothingRoughnessParams& params, Progress& progress) {
   const MeshArrays a = gather(mesh);
+  if (std::all_of(a.on_border.begin(), a.on_border.end(), [](char border) { return border != 0; }))
+    throw PreconditionError(
+        "3DWPM2: every vertex lies on a boundary (or is isolated), where the smoothing holds it fixed, so no "
+        "roughness can be measured: the mesh needs interior vertices");
   Mesh smoothed;
   {
     Progress smoothing(progress, "Taubin smoothing", 0.0, 0.8);

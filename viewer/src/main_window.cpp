@@ -503,6 +503,21 @@ void MainWindow::update_actions() {
   action("save-map")->setEnabled(have && !shown_map_.isEmpty());
 }
 
+namespace {
+
+// How a reason names a side of the comparison: its file, and the version when it
+// is not the file as loaded.
+std::string side_label(const Document& document, Role role) {
+  const Model* model = document.model(document.slot(role).model);
+  const Version* version = document.resolve(role);
+  if (!model || !version) return {};
+  const QString file = QFileInfo(model->path).fileName();
+  const auto index = static_cast<std::size_t>(version - model->versions.data());
+  return (index == 0 ? file : QStringLiteral("%1, %2").arg(file, version_title(*model, index))).toStdString();
+}
+
+}  // namespace
+
 void MainWindow::comparison_changed() {
   discard_preview();
   field_cache_.clear();
@@ -510,7 +525,8 @@ void MainWindow::comparison_changed() {
   const Version* dist = document_.resolve(Role::Distorted);
   // The panel's refresh selects the metric anew (mapSelected → show_map), which
   // updates the panes and the actions.
-  metrics_->set_pair(ref ? ref->mesh : nullptr, dist ? dist->mesh : nullptr);
+  metrics_->set_pair(ref ? ref->mesh : nullptr, dist ? dist->mesh : nullptr,
+                     {side_label(document_, Role::Reference), side_label(document_, Role::Distorted)});
 }
 
 // ---- panes and maps ---------------------------------------------------------

@@ -207,9 +207,10 @@ void MetricPanel::set_row(std::size_t index, MetricState state, std::optional<Me
   emit_if_settled();
 }
 
-void MetricPanel::set_pair(MeshPtr reference, MeshPtr distorted) {
+void MetricPanel::set_pair(MeshPtr reference, MeshPtr distorted, PairLabels labels) {
   reference_ = std::move(reference);
   distorted_ = std::move(distorted);
+  labels_ = std::move(labels);
   refresh();
 }
 
@@ -266,7 +267,8 @@ void MetricPanel::start_refresh_job() {
         },
         Qt::QueuedConnection);
   };
-  auto work = [requests, ref = reference_, dist = distorted_, post](Progress& progress) -> JobRunner::Continuation {
+  auto work = [requests, ref = reference_, dist = distorted_, labels = labels_,
+               post](Progress& progress) -> JobRunner::Continuation {
     EvaluationObserver observer;
     observer.started = [&](std::size_t i) { post(i, MetricState::Running, nullptr, QString()); };
     observer.finished = [&](std::size_t i, const Evaluation& e) {
@@ -274,7 +276,7 @@ void MetricPanel::start_refresh_job() {
       post(i, state_of(e.status), e.result ? std::make_shared<MetricResult>(*e.result) : nullptr,
            QString::fromStdString(e.reason));
     };
-    evaluate(*ref, *dist, requests, progress, observer);
+    evaluate(*ref, *dist, requests, progress, observer, labels);
     progress.check_cancel();
     return {};
   };
@@ -307,7 +309,7 @@ int MetricPanel::run_metric_with(const std::string& id, const std::map<std::stri
   Row& row = rows_[static_cast<std::size_t>(index)];
   row.overrides = values;
   const auto metric = row.metric;
-  if (auto reason = unmet_requirement(metric->info(), *reference_, *distorted_)) {
+  if (auto reason = unmet_requirement(metric->info(), *reference_, *distorted_, labels_)) {
     set_row(static_cast<std::size_t>(index), MetricState::NotApplicable, std::nullopt, QString::fromStdString(*reason));
     Q_EMIT message(
         tr("%1 does not apply: %2").arg(QString::fromStdString(metric->info().name), QString::fromStdString(*reason)),
@@ -317,16 +319,16 @@ int MetricPanel::run_metric_with(const std::string& id, const std::map<std::stri
   set_row(static_cast<std::size_t>(index), MetricState::Running, std::nullopt, QString());
   const int generation = generation_;
   MeshPtr ref = reference_, dist = distorted_;
-  const int job =
-      jobs_.start(tr("Metric: %1").arg(QString::fromStdString(metric->info().name)),
-                  [this, metric, values, ref, dist, index, generation](Progress& progress) {
-                    const ParamValues params = resolve_parameters(metric->parameters(), ref.get(), values);
-                    auto result = std::make_shared<MetricResult>(run_metric(*metric, *ref, *dist, params, progress));
-                    return JobRunner::Continuation([this, result, index, generation] {
-                      if (generation == generation_)
-                        set_row(static_cast<std::size_t>(index), MetricState::Done, std::move(*result), QString());
-                    });
-                  });
+  const int job = jobs_.start(
+      tr("Metric: %1").arg(QString::fromStdString(metric->info().name)),
+      [this, metric, values, ref, dist, labels = labels_, index, generation](Progress& progress) {
+        const ParamValues params = resolve_parameters(metric->parameters(), ref.get(), values);
+        auto result = std::make_shared<MetricResult>(run_metric(*metric, *ref, *dist, params, progress, labels));
+        return JobRunner::Continuation([this, result, index, generation] {
+          if (generation == generation_)
+            set_row(static_cast<std::size_t>(index), MetricState::Done, std::move(*result), QString());
+        });
+      });
   single_jobs_[job] = SingleJob{static_cast<std::size_t>(index), generation};
   return job;
 }

@@ -42,7 +42,8 @@ class MetricPanel : public QWidget {
 
   // Recomputes every metric for this pair in the background; a run in progress
   // for the previous pair is cancelled. Null meshes clear the table.
-  void set_pair(MeshPtr reference, MeshPtr distorted);
+  // The labels name the two sides in the reasons a metric does not apply or failed.
+  void set_pair(MeshPtr reference, MeshPtr distorted, PairLabels labels = {});
   // Runs one metric now (a foreground job: progress bar, Cancel) with these
   // parameter values, which later refreshes keep using.
   int run_metric_with(const std::string& id, const std::map<std::string, ParamValue>& values);
@@ -101,6 +102,7 @@ class MetricPanel : public QWidget {
   std::vector<Row> rows_;
   MeshPtr reference_;
   MeshPtr distorted_;
+  PairLabels labels_;
   int generation_ = 0;
   int refresh_job_ = 0;
   struct SingleJob {

@@ -13,8 +13,9 @@ MeshPtr load_mesh(const std::string& path) {
 }
 
 MeshPtr load_mesh(const std::string& path, std::string& changes, bool strict) {
+  // Triangles, as the metrics need them: polygons are triangulated on load, and the
+  // log says so like any other repair.
   ReadOptions options;
-  options.require_triangles = false;
   options.strict = strict;
   LoadReport report;
   options.report = &report;
