@@ -429,6 +429,20 @@ void prepare(Tree& tree, const Mesh& mesh) {
 
 double relative(double value, double diagonal) { return diagonal > 0 ? value / diagonal : 0.0; }
 
+// The headline and the averages, absolute and relative to the reference's size; the
+// texts say what the maximum is and what the averages are taken over.
+void add_summary(MetricResult& r, const DistanceStats& s, double diagonal, const std::string& max_text,
+                 const std::string& bound_text, const std::string& averaged_over) {
+  const std::string unit = "mesh units";
+  r.add("hausdorff", s.max, unit, max_text);
+  r.add("hausdorff_relative", relative(s.max, diagonal), "", "hausdorff / reference bbox diagonal");
+  r.add("hausdorff_bound", s.max_bound, unit, bound_text);
+  r.add("mean", s.mean, unit, "mean distance " + averaged_over);
+  r.add("rms", s.rms, unit, "RMS distance " + averaged_over);
+  r.add("mean_relative", relative(s.mean, diagonal), "", "mean / reference bbox diagonal");
+  r.add("rms_relative", relative(s.rms, diagonal), "", "rms / reference bbox diagonal");
+}
+
 void add_direction(MetricResult& r, const std::string& prefix, const std::string& what, const DistanceStats& s,
                    double diagonal) {
   const std::string unit = "mesh units";
@@ -512,13 +526,8 @@ MetricResult point_set_result(const PointSetDistance& d) {
   const std::string unit = "mesh units";
   const double diag = d.bbox_diagonal;
   const DistanceStats& s = d.points_to_ref;
-  r.add("hausdorff", s.max, unit, "one-sided Hausdorff distance from the points to the reference surface");
-  r.add("hausdorff_relative", relative(s.max, diag), "", "hausdorff / reference bbox diagonal");
-  r.add("hausdorff_bound", s.max_bound, unit, "the same (every point is measured)");
-  r.add("mean", s.mean, unit, "mean distance of the points to the reference surface");
-  r.add("rms", s.rms, unit, "RMS distance of the points to the reference surface");
-  r.add("mean_relative", relative(s.mean, diag), "", "mean / reference bbox diagonal");
-  r.add("rms_relative", relative(s.rms, diag), "", "rms / reference bbox diagonal");
+  add_summary(r, s, diag, "one-sided Hausdorff distance from the points to the reference surface",
+              "the same (every point is measured)", "of the points to the reference surface");
   add_direction(r, "dist_to_ref", "from the distorted points to the reference surface", s, diag);
   r.add("samples_dist", static_cast<double>(s.samples), "", "points of the distorted point set");
   r.add("bbox_diagonal", diag, unit, "bounding-box diagonal of the reference");
@@ -534,13 +543,8 @@ MetricResult hausdorff_result(const SurfaceDistance& d) {
   r.metric = "hausdorff";
   const std::string unit = "mesh units";
   const double diag = d.bbox_diagonal;
-  r.add("hausdorff", d.symmetric.max, unit, "symmetric Hausdorff distance: max of both one-sided maxima");
-  r.add("hausdorff_relative", relative(d.symmetric.max, diag), "", "hausdorff / reference bbox diagonal");
-  r.add("hausdorff_bound", d.symmetric.max_bound, unit, "upper bound of the symmetric Hausdorff distance");
-  r.add("mean", d.symmetric.mean, unit, "mean distance over the face samples of both meshes");
-  r.add("rms", d.symmetric.rms, unit, "RMS distance over the face samples of both meshes");
-  r.add("mean_relative", relative(d.symmetric.mean, diag), "", "mean / reference bbox diagonal");
-  r.add("rms_relative", relative(d.symmetric.rms, diag), "", "rms / reference bbox diagonal");
+  add_summary(r, d.symmetric, diag, "symmetric Hausdorff distance: max of both one-sided maxima",
+              "upper bound of the symmetric Hausdorff distance", "over the face samples of both meshes");
   add_direction(r, "ref_to_dist", "from the reference to the distorted surface", d.ref_to_dist, diag);
   add_direction(r, "dist_to_ref", "from the distorted to the reference surface", d.dist_to_ref, diag);
   r.add("samples_ref", static_cast<double>(d.ref_to_dist.samples), "", "vertices and face samples of the reference");

@@ -8,6 +8,7 @@ set(fuzz_regressions "${CMAKE_CURRENT_SOURCE_DIR}/regressions")
 set(fuzz_real_world "${MESHQA_TEST_DATA_DIR}/real-world")
 
 add_library(meshqa_fuzz_common STATIC fuzz_common.cpp)
+target_link_libraries(meshqa_fuzz_common PRIVATE meshqa::core)
 meshqa_set_warnings(meshqa_fuzz_common)
 if(NOT MESHQA_FUZZ)
   add_library(meshqa_fuzz_driver STATIC standalone_main.cpp)

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "meshqa/registry.h"
+
 namespace meshqa::fuzz {
 namespace {
 
@@ -30,6 +32,13 @@ const std::string& file_name() {
 }
 
 std::string program_dir() { return executable().parent_path().string(); }
+
+const PluginRegistry& built_plugins() {
+  static PluginRegistry plugins;
+  static const bool loaded = (plugins.load_default_locations(program_dir()), true);
+  (void)loaded;
+  return plugins;
+}
 
 void require(bool condition, const char* what) {
   if (condition) return;

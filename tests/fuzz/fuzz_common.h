@@ -5,6 +5,10 @@
 
 #include <string>
 
+namespace meshqa {
+class PluginRegistry;
+}
+
 namespace meshqa::fuzz {
 
 // "fuzz" plus the extension of the target's format, from the executable's name
@@ -13,6 +17,9 @@ const std::string& file_name();
 
 // The directory of the running executable (where the plugins are found from).
 std::string program_dir();
+
+// The plugins the build makes, loaded once from beside the executable.
+const PluginRegistry& built_plugins();
 
 // Aborts with the message when the condition does not hold.
 void require(bool condition, const char* what);

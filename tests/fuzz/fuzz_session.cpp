@@ -15,18 +15,11 @@
 
 namespace {
 
-const meshqa::PluginRegistry& registry() {
-  static meshqa::PluginRegistry plugins;
-  static const bool loaded = (plugins.load_default_locations(meshqa::fuzz::program_dir()), true);
-  (void)loaded;
-  return plugins;
-}
-
 void replay_steps(const meshqa::viewer::SessionModel& model) {
   meshqa::fuzz::require(model.current >= 0 && model.current <= static_cast<int>(model.steps.size()),
                         "the current version is outside the model's versions");
   for (const meshqa::viewer::SessionStep& step : model.steps) {
-    const auto filter = registry().find_filter(step.filter_id.toStdString());
+    const auto filter = meshqa::fuzz::built_plugins().find_filter(step.filter_id.toStdString());
     if (!filter) continue;
     try {
       (void)meshqa::resolve_parameters(filter->parameters(), nullptr, step.params);

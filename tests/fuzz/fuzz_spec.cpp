@@ -11,23 +11,12 @@
 #include "meshqa/registry.h"
 #include "meshqa/sweep.h"
 
-namespace {
-
-const meshqa::PluginRegistry& registry() {
-  static meshqa::PluginRegistry plugins;
-  static const bool loaded = (plugins.load_default_locations(meshqa::fuzz::program_dir()), true);
-  (void)loaded;
-  return plugins;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const meshqa::ExperimentSpec spec =
-        meshqa::parse_spec(text, MESHQA_FUZZ_SPEC_BASE_DIR, meshqa::fuzz::file_name(), registry());
-    (void)meshqa::plan_sweep(spec, registry());
+        meshqa::parse_spec(text, MESHQA_FUZZ_SPEC_BASE_DIR, meshqa::fuzz::file_name(), meshqa::fuzz::built_plugins());
+    (void)meshqa::plan_sweep(spec, meshqa::fuzz::built_plugins());
   } catch (const meshqa::SpecError& e) {
     meshqa::fuzz::require(!e.problems().empty(), "a SpecError lists no problem");
     for (const std::string& problem : e.problems()) meshqa::fuzz::require_names_file(problem);
