@@ -266,6 +266,24 @@ TEST_F(Sweep, ASpecIsValidatedCompletelyBeforeAnyJob) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+TEST_F(Sweep, AnIntegerTooLargeForItsTypeIsAProblemNotAConversion) {
+  // Found by fuzzing the spec parser: UBSan flagged the conversion of 2.2e110.
+  const auto problems = problems_of(R"({"models": ["models/ball.off"],
+    "distortions": [{"filter": "laplacian", "grid": {"iterations": [2.2e110, -1e19, 5]}}], "metrics": ["probe"]})");
+  ASSERT_EQ(problems.size(), 2u);
+  const auto ends_with = [](const std::string& text, const std::string& tail) {
+    return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  EXPECT_TRUE(ends_with(problems[0],
+                        "spec.json: distortions[0].grid.iterations[0]: must be an integer, and 2.2e+110 is too large "
+                        "for one"))
+      << problems[0];
+  EXPECT_TRUE(ends_with(problems[1],
+                        "spec.json: distortions[0].grid.iterations[1]: must be an integer, and -1e+19 is too large "
+                        "for one"))
+      << problems[1];
+}
+
 TEST_F(Sweep, CorporaAsFoldersGlobsAndPairs) {
   const SweepResult globbed = run(R"({"models": ["models/b*.off"],
     "distortions": [{"filter": "noise", "grid": {"intensity": 0.01}}], "metrics": ["probe"]})");

@@ -4,6 +4,7 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -265,9 +266,15 @@ class SpecReader {
         value = v.get<bool>();
       else if (spec.type == ParamType::Int && v.is_number_integer())
         value = v.get<std::int64_t>();
-      else if (spec.type == ParamType::Int && v.is_number() && v.get<double>() == std::floor(v.get<double>()))
-        value = static_cast<std::int64_t>(v.get<double>());
-      else if (spec.type == ParamType::Real && v.is_number())
+      else if (spec.type == ParamType::Int && v.is_number() && v.get<double>() == std::floor(v.get<double>())) {
+        // Past ±2^63 no integer holds it, and the conversion would be undefined.
+        const double number = v.get<double>();
+        if (!(std::abs(number) < 9223372036854775808.0)) {
+          problem(path, "must be an integer, and " + v.dump() + " is too large for one");
+          return std::nullopt;
+        }
+        value = static_cast<std::int64_t>(number);
+      } else if (spec.type == ParamType::Real && v.is_number())
         value = v.get<double>();
       else {
         problem(path, "must be " + std::string(type_name(spec.type)) + ", not " + kind_of(v));
