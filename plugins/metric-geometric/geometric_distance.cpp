@@ -516,7 +516,6 @@ PointSetDistance point_set_distance(const Mesh& reference, const Mesh& points, c
   for (double d : out.point_distance) acc.add_face(d);
   // Every point is measured, so the largest distance is exact: no refinement.
   out.points_to_ref = stats_of(acc, Maximum{acc.max, acc.max, true});
-  out.points_to_ref.samples = vertices.size();
   return out;
 }
 
