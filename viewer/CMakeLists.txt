@@ -4,29 +4,33 @@
 # Built when MESHQA_BUILD_VIEWER is on (the top-level option).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets)
 
-# Widgets, panels, renderer and document model; the executable and the tests link
-# it. Only three sources include the mesh type (CGAL); the QObject headers use
-# mesh_fwd.h.
-set(viewer_mesh_sources src/render_data.cpp src/viewer_mesh.cpp src/user_maps.cpp)
+# Widgets, panels, renderer and document model, one folder each: app (the window,
+# jobs, command line), document (models, versions, results, scalar fields,
+# sessions), render (GL, LOD, camera, colour maps), panels (the docks). The
+# executable and the tests link the library. Only the sources that include the mesh
+# type (CGAL) use the precompiled header; the QObject headers use mesh_fwd.h.
+set(viewer_mesh_sources src/render/mesh_arrays.cpp src/document/viewer_mesh.cpp src/document/user_maps.cpp)
 set(viewer_qt_sources
-  src/app_options.cpp
-  src/benchmark.cpp
-  src/camera.cpp
-  src/compare_view.cpp
-  src/document.cpp
-  src/headless.cpp
-  src/job_runner.cpp
-  src/legend.cpp
-  src/lod_proxy.cpp
-  src/main_window.cpp
-  src/mesh_view.cpp
-  src/metric_panel.cpp
-  src/models_panel.cpp
-  src/param_form.cpp
-  src/save_file.cpp
-  src/session.cpp
-  src/session_read.cpp
-  src/smoothing_panel.cpp
+  src/app/app_options.cpp
+  src/app/benchmark.cpp
+  src/app/headless.cpp
+  src/app/job_runner.cpp
+  src/app/main_window.cpp
+  src/document/document.cpp
+  src/document/save_file.cpp
+  src/document/scalar_field.cpp
+  src/document/session.cpp
+  src/document/session_read.cpp
+  src/panels/metric_panel.cpp
+  src/panels/models_panel.cpp
+  src/panels/param_form.cpp
+  src/panels/smoothing_panel.cpp
+  src/render/camera.cpp
+  src/render/compare_view.cpp
+  src/render/legend.cpp
+  src/render/lod_proxy.cpp
+  src/render/mesh_view.cpp
+  src/render/render_data.cpp
 )
 add_library(meshqa_viewer_lib STATIC ${viewer_mesh_sources} ${viewer_qt_sources})
 target_include_directories(meshqa_viewer_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -42,7 +46,7 @@ meshqa_use_pch(meshqa_viewer_lib)
 set_property(SOURCE ${viewer_qt_sources}
   TARGET_DIRECTORY meshqa_viewer_lib PROPERTY SKIP_PRECOMPILE_HEADERS ON)
 
-add_executable(meshqa-viewer src/main.cpp)
+add_executable(meshqa-viewer src/app/main.cpp)
 target_link_libraries(meshqa-viewer PRIVATE meshqa_viewer_lib)
 meshqa_set_warnings(meshqa-viewer)
 install(TARGETS meshqa-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

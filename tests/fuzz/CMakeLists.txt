@@ -73,7 +73,7 @@ meshqa_add_fuzz_target(fuzz_metadata OBJECT fuzz_metadata_object SEEDS "${fuzz_s
   LIBRARIES Qt6::Core)
 
 # The viewer's session reader needs QtCore only, so it is fuzzed without the viewer.
-add_library(fuzz_session_object OBJECT fuzz_session.cpp "${PROJECT_SOURCE_DIR}/viewer/src/session_read.cpp")
+add_library(fuzz_session_object OBJECT fuzz_session.cpp "${PROJECT_SOURCE_DIR}/viewer/src/document/session_read.cpp")
 target_include_directories(fuzz_session_object PRIVATE "${PROJECT_SOURCE_DIR}/viewer/src")
 target_link_libraries(fuzz_session_object PRIVATE meshqa::core Qt6::Core)
 target_compile_definitions(fuzz_session_object PRIVATE QT_NO_KEYWORDS)

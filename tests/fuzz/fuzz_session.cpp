@@ -7,11 +7,11 @@
 #include <QString>
 #include <cstdint>
 
+#include "document/session.h"
 #include "fuzz_common.h"
 #include "meshqa/error.h"
 #include "meshqa/parameters.h"
 #include "meshqa/registry.h"
-#include "session.h"
 
 namespace {
 

@@ -19,13 +19,13 @@
 #include <cmath>
 #include <functional>
 
-#include "headless.h"
-#include "main_window.h"
+#include "app/headless.h"
+#include "app/main_window.h"
 #include "meshqa/progress.h"
 #include "meshqa/registry.h"
-#include "metric_panel.h"
-#include "param_form.h"
-#include "smoothing_panel.h"
+#include "panels/metric_panel.h"
+#include "panels/param_form.h"
+#include "panels/smoothing_panel.h"
 #include "test_main.h"
 
 namespace meshqa::viewer {

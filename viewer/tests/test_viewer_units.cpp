@@ -10,16 +10,16 @@
 #include <QTemporaryDir>
 #include <cmath>
 
-#include "app_options.h"
-#include "camera.h"
-#include "document.h"
-#include "job_runner.h"
-#include "lod_proxy.h"
+#include "app/app_options.h"
+#include "app/job_runner.h"
+#include "document/document.h"
+#include "document/session.h"
 #include "meshqa/colormap.h"
 #include "meshqa/error.h"
 #include "meshqa/progress.h"
-#include "param_form.h"
-#include "session.h"
+#include "panels/param_form.h"
+#include "render/camera.h"
+#include "render/lod_proxy.h"
 #include "test_main.h"
 
 namespace meshqa::viewer {

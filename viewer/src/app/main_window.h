@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The main window: the comparison layout in the middle, docks for the models, the
+// metrics, the smoothing panel and the log; menus built from the plugin registry.
+// It wires the pieces together and owns the jobs; the pieces hold the logic.
+#pragma once
+
+#include <QJsonObject>
+#include <QKeySequence>
+#include <QMainWindow>
+#include <QStringList>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "app/job_runner.h"
+#include "document/document.h"
+#include "render/compare_view.h"
+#include "render/legend.h"
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace meshqa {
+class PluginRegistry;
+class Filter;
+class Metric;
+}  // namespace meshqa
+
+namespace meshqa::viewer {
+
+class MetricPanel;
+class ModelsPanel;
+class SmoothingPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(const PluginRegistry& registry, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Loads the files in order on a worker thread; each becomes a model.
+  void open_files(const QStringList& paths);
+  // Runs a filter on the active model's current version as a foreground job.
+  int run_filter(const std::shared_ptr<const Filter>& filter, const std::map<std::string, ParamValue>& values);
+
+  Document& document() { return document_; }
+  CompareView& compare() { return *compare_; }
+  MetricPanel& metrics() { return *metrics_; }
+  SmoothingPanel& smoothing() { return *smoothing_; }
+  ModelsPanel& models() { return *models_; }
+  JobRunner& jobs() { return jobs_; }
+  QPlainTextEdit* log_view() const { return log_; }
+  QAction* filter_action(const QString& id) const;
+  QAction* metric_action(const QString& id) const;
+  QAction* action(const QString& name) const;  // "undo", "redo", "cancel", "flip", ...
+
+  // The mesh the distorted pane shows while a preview is up (null otherwise).
+  MeshPtr preview_mesh() const { return preview_.version.mesh; }
+  bool preview_pending() const { return preview_job_ != 0; }
+
+  bool save_screenshot(const QString& file, QString* error);
+  // Saves a version; with_map adds the selected metric's map on that mesh (PLY).
+  bool save_version(int model_id, int version, const QString& file, bool with_map, QString* error);
+  bool save_session(const QString& file, QString* error);
+  bool load_session(const QString& file, QString* error);
+  void show_map(const QString& metric_id, const QString& map_name);
+  void set_colour_all_panes(bool on);
+  void cancel_jobs();
+  void log(const QString& text, bool error = false);
+
+ Q_SIGNALS:
+  void filesOpened(int count);
+  void logged(const QString& line, bool error);
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void build_docks();
+  void build_menus();
+  void build_file_menu();
+  void build_view_menu();
+  void build_layout_menu(QMenu* menu);
+  void build_style_menus(QMenu* view);
+  void build_camera_actions(QMenu* view);
+  QAction* add_action(QMenu* menu, const QString& name, const QString& text, const QKeySequence& keys = {},
+                      bool checkable = false, QActionGroup* group = nullptr, bool checked = false);
+  void build_plugin_menus();
+  void build_status_bar();
+  void apply_style_from_menu();
+  void sync_menus();
+  void comparison_changed();
+  void update_panes();
+  void update_actions();
+  void filter_dialog(const std::shared_ptr<const Filter>& filter);
+  // "Laplacian does not apply to cow: …", or nothing when the filter can run.
+  std::optional<QString> filter_refusal(const Filter& filter, const Model& model) const;
+  void metric_dialog(const std::shared_ptr<const Metric>& metric);
+  void start_preview();
+  void apply_smoothing();
+  void discard_preview();
+  void undo();
+  void redo();
+  void job_started(int id, const QString& title, bool background);
+  void job_progress(int id, double fraction, const QString& stage);
+  void job_finished(int id, const QString& title, JobOutcome outcome, const QString& message, double seconds,
+                    bool background);
+  void open_dialog();
+  void save_dialog(bool with_map);
+  void save_version_dialog(int model_id, int version, bool with_map);
+  void screenshot_dialog();
+  void session_dialog(bool save);
+  void fixed_range_dialog();
+  void remember_recent(const QStringList& paths);
+  void fill_recent_menu();
+  void about_plugins();
+  std::shared_ptr<const ScalarField> field_for(const QString& metric_id, const QString& map_name);
+  std::shared_ptr<const ScalarField> field_on(const QString& metric_id, MapDomain domain);
+  void replay_session(const QJsonObject& session);
+  // A mesh file as the first version of a model (worker thread), and that model
+  // added to the document (GUI thread), for files and sessions alike.
+  static Version loaded_version(const QString& path);
+  int add_loaded_model(const QString& name, const QString& path, Version version);
+
+  const PluginRegistry& registry_;
+  Document document_;
+  JobRunner jobs_;
+  CompareView* compare_;
+  MetricPanel* metrics_;
+  SmoothingPanel* smoothing_;
+  ModelsPanel* models_;
+  QPlainTextEdit* log_;
+  QProgressBar* progress_;
+  QLabel* job_label_;
+  QPushButton* cancel_button_;
+  QMenu* recent_menu_ = nullptr;
+  std::map<QString, QAction*> actions_;
+  std::map<QString, QAction*> filter_actions_;
+  std::map<QString, QAction*> metric_actions_;
+  QActionGroup* shading_group_ = nullptr;
+  QActionGroup* colormap_group_ = nullptr;
+  QActionGroup* range_group_ = nullptr;
+  QActionGroup* layout_group_ = nullptr;
+  int progress_job_ = 0;
+  bool colour_all_ = false;
+  QString shown_metric_;
+  QString shown_map_;
+  std::map<QString, std::shared_ptr<const ScalarField>> field_cache_;  // "metric/map" of the current results
+
+  // What the distorted pane shows while the smoothing slider is live: Apply
+  // pushes the version as it is when the slider still matches it.
+  struct Preview {
+    Version version;
+    int source_serial = 0;  // of the version it was made from
+  };
+  Preview preview_;
+  int preview_job_ = 0;
+  bool preview_again_ = false;
+  int preview_generation_ = 0;
+};
+
+}  // namespace meshqa::viewer

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "render/legend.h"
+
+#include <QFontMetrics>
+#include <QLinearGradient>
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace meshqa::viewer {
+namespace {
+
+QColor to_qcolor(const Rgb& c) { return QColor::fromRgbF(c.r, c.g, c.b); }
+
+}  // namespace
+
+QString short_number(double value) {
+  if (std::isnan(value)) return QStringLiteral("nan");
+  if (std::isinf(value)) return value > 0 ? QStringLiteral("∞") : QStringLiteral("−∞");
+  return QString::number(value, 'g', 4);
+}
+
+QRect legend_rect(const QSize& pane) {
+  if (pane.width() < 480 && pane.height() > pane.width()) {
+    const int width = std::min(pane.width() - 16, 300);
+    return QRect((pane.width() - width) / 2, pane.height() - 128, width, 100);
+  }
+  const int width = std::clamp(pane.width() / 4, 104, 150);
+  const int height = std::min(pane.height() - 60, std::max(170, pane.height() * 11 / 20));
+  return QRect(pane.width() - width - 8, (pane.height() - height) / 2, width, height);
+}
+
+namespace {
+
+// Title, map name and unit, one line each, elided to the box; returns the y below.
+int draw_titles(QPainter& painter, const QRect& area, const ScalarField& field, int pad, bool one_line) {
+  QFont font = painter.font();
+  font.setPointSizeF(8);
+  QFont bold = font;
+  bold.setBold(true);
+  const QFontMetrics fm(font), bfm(bold);
+  const int text_width = area.width() - 2 * pad;
+  int y = area.top() + pad;
+  painter.setPen(QColor(20, 20, 28));
+  auto line = [&](const QString& text, const QFont& f, const QFontMetrics& m) {
+    painter.setFont(f);
+    painter.drawText(QRect(area.left() + pad, y, text_width, m.height()), Qt::AlignLeft | Qt::AlignVCenter,
+                     m.elidedText(text, Qt::ElideRight, text_width));
+    y += m.height();
+  };
+  const QString unit = field.unit.isEmpty() ? QString() : QStringLiteral("[%1]").arg(field.unit);
+  if (one_line) {
+    line(QStringLiteral("%1 · %2 %3").arg(field.metric, field.name, unit), bold, bfm);
+  } else {
+    line(field.metric, bold, bfm);
+    line(field.name, font, fm);
+    if (!unit.isEmpty()) line(unit, font, fm);
+  }
+  painter.setFont(font);
+  return y;
+}
+
+// The bar runs along `bar`: upwards when vertical, rightwards when horizontal.
+void draw_bar_and_labels(QPainter& painter, const QRectF& bar, const QRectF& histogram, bool vertical,
+                         const ScalarField& field, const ValueRange& shown, ColormapId colormap, bool reversed) {
+  const QFontMetrics fm(painter.font());
+  const QPointF from = vertical ? bar.bottomLeft() : bar.topLeft();
+  const QPointF to = vertical ? bar.topLeft() : bar.topRight();
+  QLinearGradient gradient(from, to);
+  for (int i = 0; i <= 32; ++i) gradient.setColorAt(i / 32.0, to_qcolor(colormap_sample(colormap, i / 32.0, reversed)));
+  painter.fillRect(bar, gradient);
+  painter.setPen(QPen(QColor(40, 40, 48), 1));
+  painter.drawRect(bar);
+
+  const Histogram& h = field.histogram;
+  const std::size_t peak = h.counts.empty() ? 0 : *std::max_element(h.counts.begin(), h.counts.end());
+  const double span = shown.hi - shown.lo;
+  auto at = [&](double v, double length) {
+    const double t = span > 0 ? std::clamp((v - shown.lo) / span, 0.0, 1.0) : 0.5;
+    return t * length;
+  };
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(60, 64, 76, 170));
+  const double width = h.counts.empty() ? 0 : (h.max - h.min) / static_cast<double>(h.counts.size());
+  for (std::size_t i = 0; peak > 0 && i < h.counts.size(); ++i) {
+    if (h.counts[i] == 0) continue;
+    const double lo = h.min + width * static_cast<double>(i);
+    // Square root: a bin with 1% of the peak is still visible.
+    const double share = std::sqrt(static_cast<double>(h.counts[i]) / static_cast<double>(peak));
+    if (vertical) {
+      const double y0 = histogram.bottom() - at(lo + width, histogram.height());
+      const double y1 = histogram.bottom() - at(lo, histogram.height());
+      const double len = histogram.width() * share;
+      painter.drawRect(QRectF(histogram.right() - len, std::min(y0, y1 - 1), len, std::max(1.0, y1 - y0)));
+    } else {
+      const double x0 = histogram.left() + at(lo, histogram.width());
+      const double x1 = histogram.left() + at(lo + width, histogram.width());
+      const double len = histogram.height() * share;
+      painter.drawRect(QRectF(x0, histogram.bottom() - len, std::max(1.0, x1 - x0), len));
+    }
+  }
+  painter.setBrush(Qt::NoBrush);
+  painter.setPen(QColor(20, 20, 28));
+  for (double t : {0.0, 0.5, 1.0}) {
+    const double v = shown.lo + t * span;
+    const QString text = short_number(v);
+    if (vertical) {
+      const double y = bar.bottom() - t * bar.height();
+      painter.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + 3, y));
+      painter.drawText(QRectF(bar.right() + 5, y - fm.height() / 2.0, 200, fm.height()),
+                       Qt::AlignLeft | Qt::AlignVCenter, text);
+    } else {
+      const double x = bar.left() + t * bar.width();
+      const double w = fm.horizontalAdvance(text);
+      const double left = std::clamp(x - w / 2, bar.left() - 2, bar.right() - w + 2);
+      painter.drawLine(QPointF(x, bar.bottom()), QPointF(x, bar.bottom() + 3));
+      painter.drawText(QRectF(left, bar.bottom() + 3, w + 2, fm.height()), Qt::AlignLeft | Qt::AlignTop, text);
+    }
+  }
+}
+
+}  // namespace
+
+void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field, const ValueRange& shown,
+                 ColormapId colormap, bool reversed) {
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  QPainterPath frame;
+  frame.addRoundedRect(QRectF(area), 6, 6);
+  painter.fillPath(frame, QColor(255, 255, 255, 170));
+  const int pad = 7;
+  const bool vertical = area.height() > area.width();
+  const int y = draw_titles(painter, area, field, pad, !vertical);
+  const QFontMetrics fm(painter.font());
+  if (vertical) {
+    const int top = y + fm.height() / 2 + 4;
+    const int bottom = area.bottom() - pad - fm.height() / 2;
+    if (bottom - top >= 40) {
+      const int label_width = fm.horizontalAdvance(QStringLiteral("−0.0000e-00"));
+      const int bar_left = std::max(area.left() + pad + 20, area.right() - pad - label_width - 12 - 6);
+      const QRectF bar(bar_left, top, 12, bottom - top);
+      const QRectF histogram(area.left() + pad, top, bar.left() - area.left() - pad - 2, bar.height());
+      draw_bar_and_labels(painter, bar, histogram, true, field, shown, colormap, reversed);
+    }
+  } else {
+    const int bar_top = area.bottom() - pad - fm.height() - 3 - 10;
+    const QRectF bar(area.left() + pad + 8, bar_top, area.width() - 2 * pad - 16, 10);
+    const QRectF histogram(bar.left(), y + 2, bar.width(), bar_top - y - 4);
+    if (histogram.height() >= 8) draw_bar_and_labels(painter, bar, histogram, false, field, shown, colormap, reversed);
+  }
+  painter.restore();
+}
+
+}  // namespace meshqa::viewer

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The colour-bar legend of a scalar field: metric name, map name, unit, the shown
+// range, and the histogram of the values.
+#pragma once
+
+#include <QRect>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "document/scalar_field.h"
+#include "meshqa/colormap.h"
+
+class QPainter;
+
+namespace meshqa::viewer {
+
+// Where the legend goes in a pane of that size: along the right side, or along
+// the bottom of a narrow pane.
+QRect legend_rect(const QSize& pane);
+
+// Draws the legend: title, colour bar with the histogram beside it, and the end
+// and middle values of the shown range. A box wider than high gets a horizontal bar.
+void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field, const ValueRange& shown,
+                 ColormapId colormap, bool reversed);
+
+// Short text for a value in a legend or table: 4 significant digits.
+QString short_number(double value);
+
+}  // namespace meshqa::viewer

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One 3D pane: an OpenGL 3.3 core-profile renderer (VAO, vertex buffers, shaders)
+// with flat, smooth and wireframe-over-shaded modes, per-vertex colour through a
+// colour-map texture, a trackball camera, and a legend painted over the frame.
+//
+// Frame cost does not grow with CPU work: buffers are uploaded once per mesh or
+// field, and while the camera moves a mesh that has a proxy (see lod_proxy.h) is
+// drawn from it; full resolution returns once the camera has been still for a
+// moment.
+#pragma once
+
+#include <QColor>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLWidget>
+#include <QTimer>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "meshqa/colormap.h"
+#include "render/camera.h"
+#include "render/legend.h"
+#include "render/mesh_arrays.h"
+
+class QOpenGLShaderProgram;
+
+namespace meshqa::viewer {
+
+enum class Shading { Flat, Smooth, Wireframe };
+constexpr Shading kShadings[] = {Shading::Flat, Shading::Smooth, Shading::Wireframe};
+
+// For the command line, menus and saved sessions: "flat", "smooth", "wireframe".
+const char* shading_key(Shading shading);
+std::optional<Shading> shading_from_key(const QString& key);
+
+struct ViewStyle {
+  Shading shading = Shading::Smooth;
+  bool lighting = true;
+  ColormapId colormap = ColormapId::Viridis;
+  bool reversed = false;
+};
+
+class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+  Q_OBJECT
+
+ public:
+  explicit MeshView(QWidget* parent = nullptr);
+  ~MeshView() override;
+
+  void set_geometry(std::shared_ptr<const RenderData> data, const QColor& material);
+  void set_field(std::shared_ptr<const ScalarField> field);
+  void set_range(const ValueRange& shown);
+  void set_style(const ViewStyle& style);
+
+  const std::shared_ptr<const RenderData>& geometry() const { return data_; }
+  const std::shared_ptr<const ScalarField>& field() const { return field_; }
+  const ValueRange& range() const { return range_; }
+  const ViewStyle& style() const { return style_; }
+
+  const Camera& camera() const { return camera_; }
+  // From a linked pane: no cameraEdited signal comes back.
+  void set_camera(const Camera& camera, bool interacting);
+  void fit_view();
+  // Where the mesh is drawn, in widget pixels: the pane less a margin at the top,
+  // the detail line and the legend, so that a fitted mesh is never under either.
+  QRectF mesh_area() const;
+  float aspect() const;  // of mesh_area(): width / height
+
+  // True while the camera moves (the proxy, if any, is drawn).
+  bool interacting() const { return interacting_; }
+  // Keeps the pane in motion mode (benchmarks) or lets it settle.
+  void hold_interaction(bool hold);
+  // Content that is about to change again (a live preview): drawn from the proxy
+  // until it has been still for a moment, as during camera motion.
+  void show_transient();
+  // Most triangles to draw while moving: the finest proxy level within it is used.
+  void set_motion_budget(std::size_t triangles);
+  // Triangles of the level the last frame drew, and frames drawn so far.
+  std::size_t drawn_triangles() const { return drawn_triangles_; }
+  int frames_drawn() const { return frames_drawn_; }
+  // Meshes sent to the GPU so far (a flip back to the previous mesh sends none).
+  int meshes_uploaded() const { return meshes_uploaded_; }
+
+  // A description of why OpenGL 3.3 core cannot be used here, or empty; the
+  // renderer's name goes to *renderer when given.
+  static QString gl_problem(QString* renderer = nullptr);
+  // True for software rasterisers (llvmpipe under Xvfb), where every full-window
+  // pass costs milliseconds.
+  static bool is_software_renderer(const QString& renderer);
+  // Multisampling of views created from now on (the default format's otherwise).
+  static void set_samples(int samples);
+  static int samples();
+  // Empty while every frame rendered; otherwise what failed (shader, context).
+  const QString& gl_error() const { return gl_error_; }
+
+ Q_SIGNALS:
+  // The user moved the camera; interacting is false once it settles.
+  void cameraEdited(const meshqa::viewer::Camera& camera, bool interacting);
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  struct GpuMesh {
+    unsigned vao = 0;
+    unsigned positions = 0;
+    unsigned normals = 0;
+    unsigned scalars = 0;
+    unsigned indices = 0;
+    int index_count = 0;
+    bool has_scalars = false;
+  };
+  struct Uploaded {
+    std::shared_ptr<const RenderData> data;
+    GpuMesh full;
+    std::vector<GpuMesh> proxies;  // data->proxy, its proxy, ...
+  };
+
+  void upload_geometry();
+  void upload_scalars();
+  void upload_lut();
+  const GpuMesh* level_to_draw();
+  void upload_mesh(GpuMesh& gpu, const RenderData& data);
+  void upload_scalars_to(GpuMesh& gpu, const std::vector<float>& values);
+  void release_mesh(GpuMesh& gpu);
+  void release_uploaded(Uploaded& uploaded);
+  void release_gl();
+  void draw_background();
+  void draw_mesh(const GpuMesh& gpu);
+  void draw_overlay();
+  void edited(bool interacting);
+  void settle();
+
+  std::shared_ptr<const RenderData> data_;
+  std::shared_ptr<const ScalarField> field_;
+  QColor material_{180, 188, 204};
+  ValueRange range_;
+  ViewStyle style_;
+  QString detail_;
+  Camera camera_;
+  bool camera_set_ = false;
+
+  bool gl_ready_ = false;
+  QString gl_error_;
+  bool geometry_dirty_ = false;
+  bool scalars_dirty_ = false;
+  std::unique_ptr<QOpenGLShaderProgram> mesh_program_;
+  unsigned lut_texture_ = 0;
+  ColormapId lut_loaded_ = ColormapId::Viridis;
+  bool lut_valid_ = false;
+  Uploaded uploaded_;  // what is drawn: data_ once geometry_dirty_ is false
+  Uploaded spare_;     // the geometry drawn before
+  std::size_t motion_budget_ = kProxyTriangles;
+  std::size_t drawn_triangles_ = 0;
+  int frames_drawn_ = 0;
+  int meshes_uploaded_ = 0;
+
+  QPointF last_mouse_;
+  Qt::MouseButton drag_button_ = Qt::NoButton;
+  bool interacting_ = false;
+  bool hold_interaction_ = false;
+  bool transient_ = false;
+  bool camera_moving_ = false;
+  bool drew_proxy_ = false;
+  QTimer settle_timer_;
+};
+
+}  // namespace meshqa::viewer
