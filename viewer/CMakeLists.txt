@@ -17,6 +17,7 @@ set(viewer_qt_sources
   src/app/job_runner.cpp
   src/app/main_window.cpp
   src/document/document.cpp
+  src/document/result_cache.cpp
   src/document/save_file.cpp
   src/document/scalar_field.cpp
   src/document/session.cpp

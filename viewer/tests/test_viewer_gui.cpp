@@ -10,6 +10,7 @@
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -321,6 +322,111 @@ class ViewerGui : public QObject {
     QVERIFY(vertex_positions(*doc().model(model)->versions[1].mesh) == previewed);
     QVERIFY(doc().model(model)->versions[1].label.contains("factor=0.2"));
     QVERIFY(window_->preview_mesh() == nullptr);
+  }
+
+  // Every done row's headline, by metric id.
+  std::map<std::string, double> headlines() {
+    std::map<std::string, double> out;
+    for (const auto& m : registry_->metrics())
+      if (const MetricResult* r = window_->metrics().result(m->info().id)) out[m->info().id] = r->headline().value;
+    return out;
+  }
+
+  void metrics_follow_the_slider_and_apply_keeps_them() {
+    open_bunny();
+    wait_metrics();
+    QVERIFY(window_->metrics().pair().preview.isEmpty());
+    QCOMPARE(window_->metrics().result("msdm")->headline().value, 0.0);  // the bunny against itself
+    const int model = doc().active_model();
+    SmoothingPanel& panel = window_->smoothing();
+    QVERIFY(panel.select_filter("laplacian"));
+    panel.slider()->setValue(400);  // strength 0.4
+    QTRY_VERIFY_WITH_TIMEOUT(window_->preview_mesh() && !window_->preview_pending(), kLongWaitMs);
+    // The panel now describes the preview: its rows say so, and their values are
+    // the metrics of the original against the previewed mesh.
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->metrics().pair().preview.isEmpty(), kLongWaitMs);
+    QVERIFY(window_->metrics().pair().distorted == window_->preview_mesh());
+    wait_metrics();
+    QVERIFY2(window_->metrics().status_text("msdm").contains("preview"),
+             qPrintable(window_->metrics().status_text("msdm")));
+    QVERIFY(window_->metrics().to_csv().contains("preview laplacian factor=0.4"));
+    const MeshPtr original = doc().model(model)->versions[0].mesh;
+    for (const char* id : {"3drwpsnr", "msdm", "hausdorff"}) {
+      const auto metric = registry_->find_metric(id);
+      Progress progress;
+      const MetricResult direct = run_metric(*metric, *original, *window_->preview_mesh(),
+                                             resolve_parameters(metric->parameters(), original.get()), progress);
+      QVERIFY2(window_->metrics().result(id), id);
+      QCOMPARE(window_->metrics().result(id)->headline().value, direct.headline().value);
+    }
+    QVERIFY(window_->metrics().result("msdm")->headline().value > 0.0);
+    // The map pane colours the preview.
+    QVERIFY(window_->compare().view(CompareView::MapPane)->geometry() ==
+            window_->compare().view(CompareView::DistortedPane)->geometry());
+    const std::map<std::string, double> previewed = headlines();
+
+    // Apply makes the preview a version and keeps its values: no metric runs again.
+    QTest::mouseClick(panel.apply_button(), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(doc().model(model)->versions.size(), std::size_t(2), kLongWaitMs);
+    QVERIFY(window_->metrics().pair().preview.isEmpty());
+    QVERIFY(!window_->metrics().busy());
+    QCOMPARE(window_->jobs().running_count(), 0);
+    QVERIFY(headlines() == previewed);
+    QVERIFY(window_->metrics().from_cache("msdm"));
+    QVERIFY(!window_->metrics().status_text("msdm").contains("preview"));
+  }
+
+  void undo_and_redo_show_cached_values_without_a_job() {
+    open_bunny();
+    wait_metrics();  // the pair (v0, v0)
+    const int model = doc().active_model();
+    window_->run_filter(registry_->find_filter("laplacian"), {{"factor", 0.3}, {"iterations", std::int64_t(10)}});
+    QTRY_COMPARE_WITH_TIMEOUT(doc().model(model)->versions.size(), std::size_t(2), kLongWaitMs);
+    wait_metrics();
+    const std::map<std::string, double> smoothed = headlines();
+    QVERIFY(smoothed.size() >= 10);
+    QSignalSpy settled(&window_->metrics(), &MetricPanel::settled);
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    // At once, with nothing to compute.
+    QCOMPARE(window_->jobs().running_count(), 0);
+    QVERIFY(!window_->metrics().busy());
+    QVERIFY(window_->metrics().from_cache("3drwpsnr"));
+    QCOMPARE(window_->metrics().result("msdm")->headline().value, 0.0);
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(window_->jobs().running_count(), 0);
+    QVERIFY(headlines() == smoothed);
+    QCOMPARE(settled.count(), 2);  // once per change, never twice
+    // Shift+Recompute forgets this pair's values and computes them again, to the same numbers.
+    window_->metrics().refresh(true);
+    QVERIFY(window_->metrics().busy());
+    wait_metrics();
+    QVERIFY(!window_->metrics().from_cache("msdm"));
+    QVERIFY(headlines() == smoothed);
+    QCOMPARE(settled.count(), 3);
+  }
+
+  void a_dialog_run_owns_its_row() {
+    open_and_smooth();
+    // While the background run for the new pair goes on, a dialog run of Hausdorff
+    // with other parameters takes the row over: the background outcome (default
+    // samples) must not overwrite it.
+    QVERIFY(window_->metrics().busy());
+    window_->metrics().run_metric_with("hausdorff", {{"samples", std::int64_t(5000)}});
+    wait_metrics();
+    const MetricResult* shown = window_->metrics().result("hausdorff");
+    QVERIFY(shown);
+    const auto metric = registry_->find_metric("hausdorff");
+    const Version* ref = doc().resolve(Role::Reference);
+    const Version* dist = doc().resolve(Role::Distorted);
+    Progress progress;
+    const MetricResult direct =
+        run_metric(*metric, *ref->mesh, *dist->mesh,
+                   resolve_parameters(metric->parameters(), ref->mesh.get(),
+                                      std::map<std::string, ParamValue>{{"samples", std::int64_t(5000)}}),
+                   progress);
+    // The maximum is certified whatever the samples; the mean is not.
+    QCOMPARE(shown->scalars.size(), direct.scalars.size());
+    for (std::size_t i = 0; i < direct.scalars.size(); ++i) QCOMPARE(shown->scalars[i].value, direct.scalars[i].value);
   }
 
   void preview_of_a_100k_vertex_mesh_keeps_the_ui_responsive() {

@@ -274,6 +274,37 @@ class ViewerUnits : public QObject {
     QVERIFY_THROWS_EXCEPTION(ParameterError, empty.create(bool_param("x", true), &parent, [] {}));
   }
 
+  void result_cache_keys_budget_and_states() {
+    auto done = [](std::size_t values) {
+      MetricResult r;
+      r.scalars.push_back({"v", 1.5, "", ""});
+      r.maps.push_back({"m", MapDomain::Distorted, std::vector<double>(values, 0.25), ""});
+      return CachedOutcome{EvaluationStatus::Done, std::make_shared<const MetricResult>(std::move(r)), {}};
+    };
+    ResultCache cache(3 * 1000 * sizeof(double));  // room for about two maps of 1000 values
+    const ResultKey a{1, 2, "hausdorff", parameter_key({})};
+    const ResultKey a_params{1, 2, "hausdorff", parameter_key({{"samples", std::int64_t(10)}})};
+    const ResultKey b{1, 3, "hausdorff", parameter_key({})};
+    cache.store(a, done(1000));
+    QVERIFY(cache.find(a) && cache.find(a)->result->scalars[0].value == 1.5);
+    QVERIFY(!cache.find(a_params));                 // other parameter values, another number
+    QVERIFY(!cache.find({2, 1, "hausdorff", ""}));  // the pair is ordered
+    cache.store(b, done(1000));
+    QVERIFY(cache.find(a));  // a is now the most recently used
+    cache.store(a_params, done(1000));
+    QCOMPARE(cache.size(), std::size_t(2));
+    QVERIFY(cache.find(a) && cache.find(a_params) && !cache.find(b));  // b went first
+    // Failures and cancels are computed again; "not applicable" stays.
+    cache.store(b, {EvaluationStatus::Failed, nullptr, "out of memory"});
+    cache.store(b, {EvaluationStatus::Cancelled, nullptr, {}});
+    QVERIFY(!cache.find(b));
+    cache.store(b, {EvaluationStatus::NotApplicable, nullptr, "vertex counts differ"});
+    QVERIFY(cache.find(b) && cache.find(b)->note == "vertex counts differ");
+    cache.erase_pair(1, 2);
+    QVERIFY(!cache.find(a) && !cache.find(a_params) && cache.find(b));
+    QCOMPARE(parameter_key({{"b", 2.5}, {"a", true}}), std::string("a=true;b=2.5;"));
+  }
+
   void camera_roundtrip_and_fit() {
     Camera c;
     c.reset(QVector3D(1, 2, 3), 2.0f);

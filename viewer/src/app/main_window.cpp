@@ -120,7 +120,7 @@ void MainWindow::build_docks() {
     return d;
   };
   models_ = new ModelsPanel(document_, this);
-  metrics_ = new MetricPanel(registry_, jobs_, this);
+  metrics_ = new MetricPanel(registry_, jobs_, document_.results(), this);
   smoothing_ = new SmoothingPanel(registry_, this);
   log_ = new QPlainTextEdit(this);
   log_->setObjectName(QStringLiteral("log"));
@@ -520,13 +520,39 @@ std::string side_label(const Document& document, Role role) {
 
 void MainWindow::comparison_changed() {
   discard_preview();
-  field_cache_.clear();
-  const Version* ref = document_.resolve(Role::Reference);
-  const Version* dist = document_.resolve(Role::Distorted);
+  update_pair();
+}
+
+// The pair the metric panel describes: the document's, with the preview standing
+// in for the distorted side while one is shown.
+ComparedPair MainWindow::compared_pair() const {
+  ComparedPair pair;
+  if (const Version* ref = document_.resolve(Role::Reference)) {
+    pair.reference = ref->mesh;
+    pair.reference_serial = ref->serial;
+    pair.labels.reference = side_label(document_, Role::Reference);
+  }
+  if (preview_.version.mesh) {
+    pair.distorted = preview_.version.mesh;
+    pair.distorted_serial = preview_.version.serial;
+    const Model* model = document_.model(document_.slot(Role::Distorted).model);
+    const QString file = model ? QFileInfo(model->path).fileName() : QString();
+    pair.labels.distorted = tr("%1, preview %2").arg(file, preview_.version.label).toStdString();
+    pair.preview = preview_.version.label;
+  } else if (const Version* dist = document_.resolve(Role::Distorted)) {
+    pair.distorted = dist->mesh;
+    pair.distorted_serial = dist->serial;
+    pair.labels.distorted = side_label(document_, Role::Distorted);
+  }
+  return pair;
+}
+
+void MainWindow::update_pair() {
+  ComparedPair pair = compared_pair();
+  if (!pair.same_as(metrics_->pair())) field_cache_.clear();
   // The panel's refresh selects the metric anew (mapSelected → show_map), which
   // updates the panes and the actions.
-  metrics_->set_pair(ref ? ref->mesh : nullptr, dist ? dist->mesh : nullptr,
-                     {side_label(document_, Role::Reference), side_label(document_, Role::Distorted)});
+  metrics_->set_pair(std::move(pair));
 }
 
 // ---- panes and maps ---------------------------------------------------------
@@ -537,7 +563,9 @@ std::shared_ptr<const ScalarField> MainWindow::field_for(const QString& metric_i
   if (!result) return nullptr;
   const VertexMap* map = result->find_map(map_name.toStdString());
   if (!map) return nullptr;
-  const QString key = metric_id + QLatin1Char('/') + map_name;
+  const ComparedPair& pair = metrics_->pair();
+  const QString key =
+      QStringLiteral("%1:%2/%3/%4").arg(pair.reference_serial).arg(pair.distorted_serial).arg(metric_id, map_name);
   auto it = field_cache_.find(key);
   if (it != field_cache_.end() && it->second->values.size() == map->values.size()) return it->second;
   const auto metric = registry_.find_metric(metric_id.toStdString());
@@ -583,14 +611,14 @@ void MainWindow::update_panes() {
     r.material = kReferenceMaterial;
     if (colour_all_) r.field = field_on(shown_metric_, MapDomain::Reference);
   }
+  // The metric panel describes the preview while one is shown, so its maps go on it.
+  const bool preview = preview_.version.render != nullptr;
+  if (preview) dist = &preview_.version;
   PaneContent d;
-  if (preview_.version.render) {
-    d.geometry = preview_.version.render;
-    d.caption = tr("Distorted · preview: %1").arg(preview_.version.label);
-    d.material = kDistortedMaterial;
-  } else if (dist) {
+  if (dist) {
     d.geometry = dist->render;
-    d.caption = tr("Distorted · %1").arg(document_.describe(Role::Distorted));
+    d.caption = preview ? tr("Distorted · preview: %1").arg(preview_.version.label)
+                        : tr("Distorted · %1").arg(document_.describe(Role::Distorted));
     d.material = kDistortedMaterial;
     if (colour_all_ || single) d.field = field_on(shown_metric_, MapDomain::Distorted);
   }
@@ -602,7 +630,9 @@ void MainWindow::update_panes() {
     m.field = selected;
     m.caption = tr("Map · %1 · %2 on the %3 mesh")
                     .arg(selected->metric, selected->name,
-                         selected->domain == MapDomain::Reference ? tr("reference") : tr("distorted"));
+                         selected->domain == MapDomain::Reference ? tr("reference")
+                         : preview                                ? tr("previewed")
+                                                                  : tr("distorted"));
   } else {
     m.geometry = dist ? dist->render : nullptr;
     m.caption = metrics_->busy() ? tr("Map · computing metrics…") : tr("Map · select a metric with a per-vertex map");
@@ -641,6 +671,8 @@ void MainWindow::start_preview() {
         return JobRunner::Continuation([this, preview, generation] {
           if (generation != preview_generation_) return;
           preview_ = std::move(*preview);
+          preview_.version.serial = document_.next_serial();
+          update_pair();
           update_panes();
           // More previews are likely to follow while the slider moves.
           compare_->view(CompareView::DistortedPane)->show_transient();
@@ -649,12 +681,18 @@ void MainWindow::start_preview() {
       true);
 }
 
-void MainWindow::discard_preview() {
+bool MainWindow::drop_preview() {
   ++preview_generation_;
   if (preview_job_) jobs_.cancel(preview_job_);
   preview_again_ = false;
-  if (!preview_.version.render) return;
+  if (!preview_.version.render) return false;
   preview_ = Preview{};
+  return true;
+}
+
+void MainWindow::discard_preview() {
+  if (!drop_preview()) return;
+  update_pair();
   update_panes();
 }
 
@@ -669,8 +707,10 @@ void MainWindow::apply_smoothing() {
   const Version& shown = preview_.version;
   if (shown.mesh && preview_.source_serial == model->current_version().serial &&
       shown.filter_id == QString::fromStdString(filter->info().id) && shown.params == params.all()) {
+    // The version keeps the preview's serial, so the metrics computed for the
+    // preview are the new pair's.
     Version v = shown;
-    discard_preview();
+    drop_preview();
     document_.push_version(model_id, std::move(v));
     log(tr("Applied %1").arg(document_.describe(Role::Distorted)));
     return;

@@ -14,6 +14,7 @@
 
 #include "app/job_runner.h"
 #include "document/document.h"
+#include "panels/metric_panel.h"
 #include "render/compare_view.h"
 #include "render/legend.h"
 
@@ -34,7 +35,6 @@ class Metric;
 
 namespace meshqa::viewer {
 
-class MetricPanel;
 class ModelsPanel;
 class SmoothingPanel;
 
@@ -107,7 +107,11 @@ class MainWindow : public QMainWindow {
   void metric_dialog(const std::shared_ptr<const Metric>& metric);
   void start_preview();
   void apply_smoothing();
+  // Forgets the preview (and cancels the one being made); true if one was shown.
+  bool drop_preview();
   void discard_preview();
+  ComparedPair compared_pair() const;
+  void update_pair();
   void undo();
   void redo();
   void job_started(int id, const QString& title, bool background);
@@ -154,7 +158,8 @@ class MainWindow : public QMainWindow {
   bool colour_all_ = false;
   QString shown_metric_;
   QString shown_map_;
-  std::map<QString, std::shared_ptr<const ScalarField>> field_cache_;  // "metric/map" of the current results
+  // Fields of the panel's results: "reference serial:distorted serial/metric/map".
+  std::map<QString, std::shared_ptr<const ScalarField>> field_cache_;
 
   // What the distorted pane shows while the smoothing slider is live: Apply
   // pushes the version as it is when the slider still matches it.

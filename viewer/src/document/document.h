@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "document/result_cache.h"
 #include "document/viewer_mesh.h"
 #include "render/render_data.h"
 
@@ -90,6 +91,8 @@ class Document : public QObject {
   QString describe(Role role) const;  // "bunny · v1 laplacian …"
 
   int next_serial() { return ++serial_; }
+  // Metric outcomes per version pair, for as long as the document lives.
+  ResultCache& results() { return results_; }
 
  Q_SIGNALS:
   void modelsChanged();
@@ -111,6 +114,7 @@ class Document : public QObject {
   SlotRef distorted_;
   int next_id_ = 1;
   int serial_ = 0;
+  ResultCache results_;
 };
 
 }  // namespace meshqa::viewer

@@ -13,7 +13,9 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "app/job_runner.h"
 #include "document/save_file.h"
@@ -75,10 +77,30 @@ QString default_map(const MetricResult& result) {
   return best ? QString::fromStdString(best->name) : QString();
 }
 
+MetricState state_of(EvaluationStatus status) {
+  switch (status) {
+    case EvaluationStatus::Done:
+      return MetricState::Done;
+    case EvaluationStatus::NotApplicable:
+      return MetricState::NotApplicable;
+    case EvaluationStatus::Failed:
+      return MetricState::Failed;
+    case EvaluationStatus::Cancelled:
+      return MetricState::Cancelled;
+  }
+  return MetricState::Failed;
+}
+
 }  // namespace
 
-MetricPanel::MetricPanel(const PluginRegistry& registry, JobRunner& jobs, QWidget* parent)
-    : QWidget(parent), registry_(registry), jobs_(jobs) {
+bool ComparedPair::same_as(const ComparedPair& o) const {
+  return reference == o.reference && distorted == o.distorted && reference_serial == o.reference_serial &&
+         distorted_serial == o.distorted_serial && preview == o.preview && labels.reference == o.labels.reference &&
+         labels.distorted == o.labels.distorted;
+}
+
+MetricPanel::MetricPanel(const PluginRegistry& registry, JobRunner& jobs, ResultCache& cache, QWidget* parent)
+    : QWidget(parent), registry_(registry), jobs_(jobs), cache_(cache), debounce_(new QTimer(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   summary_ = new QLabel(tr("Open a reference and a distorted mesh to compare them."), this);
@@ -109,6 +131,9 @@ MetricPanel::MetricPanel(const PluginRegistry& registry, JobRunner& jobs, QWidge
 
   auto* buttons = new QHBoxLayout;
   auto* recompute = new QPushButton(tr("Recompute"), this);
+  recompute->setObjectName(QStringLiteral("recompute"));
+  recompute->setToolTip(
+      tr("Computes the metrics that were cancelled or failed. Shift+click computes every metric of this pair again."));
   auto* copy = new QPushButton(tr("Copy CSV"), this);
   auto* save = new QPushButton(tr("Export…"), this);
   copy->setObjectName(QStringLiteral("copyCsv"));
@@ -118,7 +143,11 @@ MetricPanel::MetricPanel(const PluginRegistry& registry, JobRunner& jobs, QWidge
   buttons->addStretch(1);
   layout->addLayout(buttons);
 
-  connect(recompute, &QPushButton::clicked, this, &MetricPanel::refresh);
+  connect(recompute, &QPushButton::clicked, this,
+          [this] { refresh(QApplication::keyboardModifiers().testFlag(Qt::ShiftModifier)); });
+  debounce_->setSingleShot(true);
+  debounce_->setInterval(kPreviewDebounceMs);
+  connect(debounce_, &QTimer::timeout, this, &MetricPanel::start_refresh_job);
   connect(copy, &QPushButton::clicked, this, &MetricPanel::copy_csv);
   connect(save, &QPushButton::clicked, this, &MetricPanel::export_table);
   connect(table_, &QTableWidget::itemSelectionChanged, this, &MetricPanel::row_selected);
@@ -131,7 +160,11 @@ MetricPanel::MetricPanel(const PluginRegistry& registry, JobRunner& jobs, QWidge
     Q_EMIT mapSelected(selected_metric_, selected_map_);
   });
 
-  for (const auto& metric : registry_.metrics()) rows_.push_back(Row{metric, MetricState::Waiting, {}, {}, {}});
+  for (const auto& metric : registry_.metrics()) {
+    Row row;
+    row.metric = metric;
+    rows_.push_back(std::move(row));
+  }
   build_table();
 }
 
@@ -179,9 +212,13 @@ void MetricPanel::show_row(std::size_t index) {
                                           : palette().color(QPalette::Text));
 }
 
-// "done", or the state and why: "not applicable: needs …".
-QString MetricPanel::status_of(const Row& row) {
+// "done", or the state and why: "not applicable: needs …"; "done · preview, cached".
+QString MetricPanel::status_of(const Row& row) const {
   QString text = state_word(row.state);
+  QStringList marks;
+  if (!pair_.preview.isEmpty() && row.state != MetricState::Cancelled) marks << tr("preview");
+  if (row.cached) marks << tr("cached");
+  if (!marks.isEmpty()) text += QStringLiteral(" · ") + marks.join(QStringLiteral(", "));
   if (!row.note.isEmpty()) text += QStringLiteral(": ") + row.note;
   return text;
 }
@@ -192,144 +229,189 @@ int MetricPanel::row_of(const std::string& id) const {
   return -1;
 }
 
-void MetricPanel::set_row(std::size_t index, MetricState state, std::optional<MetricResult> result,
+void MetricPanel::set_row(std::size_t index, MetricState state, std::shared_ptr<const MetricResult> result,
                           const QString& note) {
   Row& row = rows_[index];
   row.state = state;
   row.result = std::move(result);
   row.note = note;
+  if (row.result) row.last_seconds = row.result->seconds;
   show_row(index);
   const QString id = QString::fromStdString(row.metric->info().id);
   if (id == selected_metric_ && state == MetricState::Done) {
     fill_maps();
     Q_EMIT mapSelected(selected_metric_, selected_map_);
   }
+  update_summary();
   emit_if_settled();
 }
 
-void MetricPanel::set_pair(MeshPtr reference, MeshPtr distorted, PairLabels labels) {
-  reference_ = std::move(reference);
-  distorted_ = std::move(distorted);
-  labels_ = std::move(labels);
+ResultKey MetricPanel::key_of(const Row& row) const {
+  return {pair_.reference_serial, pair_.distorted_serial, row.metric->info().id, parameter_key(row.overrides)};
+}
+
+void MetricPanel::set_pair(ComparedPair pair) {
+  if (pair.same_as(pair_)) return;
+  pair_ = std::move(pair);
   refresh();
 }
 
-void MetricPanel::refresh() {
-  ++generation_;
+void MetricPanel::refresh(bool everything) {
+  debounce_->stop();
   if (refresh_job_) jobs_.cancel(refresh_job_);
   refresh_job_ = 0;
-  const bool have_pair = reference_ && distorted_;
+  const bool have_pair = pair_.reference && pair_.distorted;
+  if (everything && have_pair) cache_.erase_pair(pair_.reference_serial, pair_.distorted_serial);
+  bool missing = false;
   for (std::size_t i = 0; i < rows_.size(); ++i) {
-    rows_[i].state = have_pair ? MetricState::Waiting : MetricState::Cancelled;
-    rows_[i].result.reset();
-    rows_[i].note = have_pair ? QString() : tr("no pair to compare");
+    Row& row = rows_[i];
+    row.ticket = 0;  // whatever still runs for this row belongs to another pair
+    row.cached = false;
+    row.result.reset();
+    row.note = have_pair ? QString() : tr("no pair to compare");
+    row.state = have_pair ? MetricState::Waiting : MetricState::Cancelled;
+    if (const CachedOutcome* hit = have_pair ? cache_.find(key_of(row)) : nullptr) {
+      row.state = state_of(hit->status);
+      row.result = hit->result;
+      row.note = hit->note;
+      row.cached = true;
+    }
+    missing = missing || row.state == MetricState::Waiting;
     show_row(i);
   }
+  settled_sent_ = false;
   fill_maps();
-  Q_EMIT mapSelected(selected_metric_, QString());
-  summary_->setText(
-      have_pair ? tr("Comparing %L1 vs %L2 vertices.").arg(vertex_count(*reference_)).arg(vertex_count(*distorted_))
-                : tr("Open a reference and a distorted mesh to compare them."));
-  if (have_pair && !rows_.empty()) start_refresh_job();
+  Q_EMIT mapSelected(selected_metric_, selected_map_);
+  update_summary();
+  if (missing && !pair_.preview.isEmpty())
+    debounce_->start();  // the slider is likely to move again
+  else if (missing)
+    start_refresh_job();
+  emit_if_settled();
 }
 
-namespace {
-
-MetricState state_of(EvaluationStatus status) {
-  switch (status) {
-    case EvaluationStatus::Done:
-      return MetricState::Done;
-    case EvaluationStatus::NotApplicable:
-      return MetricState::NotApplicable;
-    case EvaluationStatus::Failed:
-      return MetricState::Failed;
-    case EvaluationStatus::Cancelled:
-      return MetricState::Cancelled;
+void MetricPanel::update_summary() {
+  if (!pair_.reference || !pair_.distorted) {
+    summary_->setText(tr("Open a reference and a distorted mesh to compare them."));
+    return;
   }
-  return MetricState::Failed;
+  std::size_t done = 0;
+  for (const Row& row : rows_) done += row.state != MetricState::Waiting && row.state != MetricState::Running;
+  QString text = tr("Comparing %L1 vs %L2 vertices; %3 of %4 metrics settled.")
+                     .arg(vertex_count(*pair_.reference))
+                     .arg(vertex_count(*pair_.distorted))
+                     .arg(done)
+                     .arg(rows_.size());
+  if (!pair_.preview.isEmpty())
+    text =
+        tr("Preview, not applied: %1. The values describe the preview.").arg(pair_.preview) + QLatin1Char('\n') + text;
+  summary_->setText(text);
 }
 
-}  // namespace
-
-// One background job evaluates the metrics in turn (core's evaluate()) and posts
-// each row as it is done; rows of an older pair (another generation) are dropped on
-// arrival.
+// One background job evaluates the missing metrics in turn (core's evaluate()),
+// the cheapest first, and posts each outcome as it comes.
 void MetricPanel::start_refresh_job() {
+  if (!pair_.reference || !pair_.distorted) return;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < rows_.size(); ++i)
+    if (rows_[i].state == MetricState::Waiting) order.push_back(i);
+  if (order.empty()) return;
+  // Never measured counts as cheap: the first run of a session is in registry order.
+  std::stable_sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) {
+    return std::max(0.0, rows_[a].last_seconds) < std::max(0.0, rows_[b].last_seconds);
+  });
+  const int ticket = ++last_ticket_;
   std::vector<MetricRequest> requests;
-  for (const Row& row : rows_) requests.push_back({row.metric, row.overrides});
-  const int generation = generation_;
-  auto post = [this, generation](std::size_t i, MetricState state, std::shared_ptr<MetricResult> result, QString note) {
+  std::vector<ResultKey> keys;
+  for (std::size_t i : order) {
+    rows_[i].ticket = ticket;
+    requests.push_back({rows_[i].metric, rows_[i].overrides});
+    keys.push_back(key_of(rows_[i]));
+  }
+  // Posted to the GUI thread; a null evaluation says the metric started.
+  auto post = [this, ticket](std::size_t i, const ResultKey& key, std::shared_ptr<const Evaluation> e) {
     QMetaObject::invokeMethod(
         this,
-        [this, generation, i, state, result, note] {
-          if (generation != generation_) return;
-          set_row(i, state, result ? std::optional<MetricResult>(std::move(*result)) : std::nullopt, note);
+        [this, ticket, i, key, e] {
+          if (e)
+            post_outcome(ticket, i, key, *e);
+          else if (rows_[i].ticket == ticket)
+            set_row(i, MetricState::Running, nullptr, QString());
         },
         Qt::QueuedConnection);
   };
-  auto work = [requests, ref = reference_, dist = distorted_, labels = labels_,
-               post](Progress& progress) -> JobRunner::Continuation {
+  auto work = [requests, keys, order, pair = pair_, post](Progress& progress) -> JobRunner::Continuation {
     EvaluationObserver observer;
-    observer.started = [&](std::size_t i) { post(i, MetricState::Running, nullptr, QString()); };
-    observer.finished = [&](std::size_t i, const Evaluation& e) {
+    observer.started = [&](std::size_t k) { post(order[k], keys[k], nullptr); };
+    observer.finished = [&](std::size_t k, const Evaluation& e) {
       if (e.status == EvaluationStatus::Cancelled) return;  // the job's end marks what is left
-      post(i, state_of(e.status), e.result ? std::make_shared<MetricResult>(*e.result) : nullptr,
-           QString::fromStdString(e.reason));
+      post(order[k], keys[k], std::make_shared<const Evaluation>(e));
     };
-    evaluate(*ref, *dist, requests, progress, observer, labels);
+    evaluate(*pair.reference, *pair.distorted, requests, progress, observer, pair.labels);
     progress.check_cancel();
     return {};
   };
-  refresh_job_ = jobs_.start(tr("Metrics"), work, true);
+  refresh_job_ = jobs_.start(pair_.preview.isEmpty() ? tr("Metrics") : tr("Metrics of the preview"), work, true);
+  job_tickets_[refresh_job_] = ticket;
+}
+
+void MetricPanel::post_outcome(int ticket, std::size_t index, const ResultKey& key, const Evaluation& e) {
+  std::shared_ptr<const MetricResult> result = e.result ? std::make_shared<MetricResult>(*e.result) : nullptr;
+  cache_.store(key, {e.status, result, QString::fromStdString(e.reason)});
+  if (rows_[index].ticket != ticket) return;
+  rows_[index].ticket = 0;
+  set_row(index, state_of(e.status), std::move(result), QString::fromStdString(e.reason));
 }
 
 void MetricPanel::job_finished(int id, JobOutcome outcome, const QString& error) {
-  if (id == refresh_job_) {
-    refresh_job_ = 0;  // a failure is logged by the window, like any job's
-    for (std::size_t i = 0; i < rows_.size(); ++i)
-      if (rows_[i].state == MetricState::Waiting || rows_[i].state == MetricState::Running) {
-        rows_[i].state = MetricState::Cancelled;
-        show_row(i);
-      }
-    emit_if_settled();
-    return;
+  auto it = job_tickets_.find(id);
+  if (it == job_tickets_.end()) return;
+  const int ticket = it->second;
+  job_tickets_.erase(it);
+  if (id == refresh_job_) refresh_job_ = 0;  // a failure is logged by the window, like any job's
+  // What the job did not settle ends as the job did: cancelled, or failed with its error.
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    Row& row = rows_[i];
+    if (row.ticket != ticket || (row.state != MetricState::Waiting && row.state != MetricState::Running)) continue;
+    row.ticket = 0;
+    const bool failed = outcome == JobOutcome::Failed;
+    set_row(i, failed ? MetricState::Failed : MetricState::Cancelled, nullptr, failed ? error : QString());
   }
-  auto it = single_jobs_.find(id);
-  if (it == single_jobs_.end()) return;
-  const SingleJob job = it->second;
-  single_jobs_.erase(it);
-  if (job.generation != generation_ || outcome == JobOutcome::Finished) return;
-  set_row(job.row, outcome == JobOutcome::Cancelled ? MetricState::Cancelled : MetricState::Failed, std::nullopt,
-          outcome == JobOutcome::Failed ? error : QString());
+  emit_if_settled();
 }
 
 int MetricPanel::run_metric_with(const std::string& id, const std::map<std::string, ParamValue>& values) {
   const int index = row_of(id);
-  if (index < 0 || !reference_ || !distorted_) return 0;
-  Row& row = rows_[static_cast<std::size_t>(index)];
+  if (index < 0 || !pair_.reference || !pair_.distorted) return 0;
+  const auto i = static_cast<std::size_t>(index);
+  Row& row = rows_[i];
   row.overrides = values;
+  row.cached = false;
+  const int ticket = ++last_ticket_;
+  row.ticket = ticket;
+  settled_sent_ = false;
   const auto metric = row.metric;
-  if (auto reason = unmet_requirement(metric->info(), *reference_, *distorted_, labels_)) {
-    set_row(static_cast<std::size_t>(index), MetricState::NotApplicable, std::nullopt, QString::fromStdString(*reason));
+  if (auto reason = unmet_requirement(metric->info(), *pair_.reference, *pair_.distorted, pair_.labels)) {
+    row.ticket = 0;
+    set_row(i, MetricState::NotApplicable, nullptr, QString::fromStdString(*reason));
     Q_EMIT message(
         tr("%1 does not apply: %2").arg(QString::fromStdString(metric->info().name), QString::fromStdString(*reason)),
         true);
     return 0;
   }
-  set_row(static_cast<std::size_t>(index), MetricState::Running, std::nullopt, QString());
-  const int generation = generation_;
-  MeshPtr ref = reference_, dist = distorted_;
-  const int job = jobs_.start(
-      tr("Metric: %1").arg(QString::fromStdString(metric->info().name)),
-      [this, metric, values, ref, dist, labels = labels_, index, generation](Progress& progress) {
-        const ParamValues params = resolve_parameters(metric->parameters(), ref.get(), values);
-        auto result = std::make_shared<MetricResult>(run_metric(*metric, *ref, *dist, params, progress, labels));
-        return JobRunner::Continuation([this, result, index, generation] {
-          if (generation == generation_)
-            set_row(static_cast<std::size_t>(index), MetricState::Done, std::move(*result), QString());
-        });
-      });
-  single_jobs_[job] = SingleJob{static_cast<std::size_t>(index), generation};
+  set_row(i, MetricState::Running, nullptr, QString());
+  const ResultKey key = key_of(row);
+  const int job =
+      jobs_.start(tr("Metric: %1").arg(QString::fromStdString(metric->info().name)),
+                  [this, metric, values, pair = pair_, i, key, ticket](Progress& progress) {
+                    const ParamValues params = resolve_parameters(metric->parameters(), pair.reference.get(), values);
+                    Evaluation e;
+                    e.metric = metric->info().id;
+                    e.status = EvaluationStatus::Done;
+                    e.result = run_metric(*metric, *pair.reference, *pair.distorted, params, progress, pair.labels);
+                    return JobRunner::Continuation([this, ticket, i, key, e] { post_outcome(ticket, i, key, e); });
+                  });
+  job_tickets_[job] = ticket;
   return job;
 }
 
@@ -345,8 +427,12 @@ QString MetricPanel::status_text(const std::string& id) const {
 
 const MetricResult* MetricPanel::result(const std::string& id) const {
   const int i = row_of(id);
-  if (i < 0 || !rows_[static_cast<std::size_t>(i)].result) return nullptr;
-  return &*rows_[static_cast<std::size_t>(i)].result;
+  return i < 0 ? nullptr : rows_[static_cast<std::size_t>(i)].result.get();
+}
+
+bool MetricPanel::from_cache(const std::string& id) const {
+  const int i = row_of(id);
+  return i >= 0 && rows_[static_cast<std::size_t>(i)].cached;
 }
 
 const std::map<std::string, ParamValue>& MetricPanel::overrides(const std::string& id) const {
@@ -362,7 +448,9 @@ bool MetricPanel::busy() const {
 }
 
 void MetricPanel::emit_if_settled() {
-  if (!busy()) Q_EMIT settled();
+  if (settled_sent_ || busy()) return;
+  settled_sent_ = true;
+  Q_EMIT settled();
 }
 
 void MetricPanel::select(const QString& metric_id, const QString& map_name) {
@@ -419,7 +507,11 @@ void MetricPanel::fill_maps() {
 }
 
 QString MetricPanel::to_csv() const {
-  QStringList lines{QStringLiteral("metric,name,value,unit,direction,seconds,status")};
+  // Every row names the compared files and versions, so rows pasted from several
+  // comparisons stay apart.
+  QStringList lines{QStringLiteral("metric,name,value,unit,direction,seconds,status,reference,distorted")};
+  const QString reference = QString::fromStdString(pair_.labels.reference);
+  const QString distorted = QString::fromStdString(pair_.labels.distorted);
   for (const Row& row : rows_) {
     const MetricInfo& info = row.metric->info();
     QStringList f{QString::fromStdString(info.id), QString::fromStdString(info.name)};
@@ -431,7 +523,7 @@ QString MetricPanel::to_csv() const {
     }
     f << QString::fromLatin1(direction_text(info.direction))
       << (row.result ? QString::number(row.result->seconds, 'g', 6) : QString());
-    f << status_of(row);
+    f << status_of(row) << reference << distorted;
     for (QString& field : f) field = QString::fromStdString(csv_field(field.toStdString()));
     lines << f.join(QLatin1Char(','));
   }
@@ -449,7 +541,11 @@ QString MetricPanel::to_json() const {
     if (!row.note.isEmpty()) o.insert(QStringLiteral("reason"), row.note);
     metrics.append(o);
   }
-  return QString::fromUtf8(QJsonDocument(QJsonObject{{"metrics", metrics}}).toJson(QJsonDocument::Indented));
+  QJsonObject table{{"metrics", metrics},
+                    {"reference", QString::fromStdString(pair_.labels.reference)},
+                    {"distorted", QString::fromStdString(pair_.labels.distorted)}};
+  if (!pair_.preview.isEmpty()) table.insert(QStringLiteral("preview"), pair_.preview);
+  return QString::fromUtf8(QJsonDocument(table).toJson(QJsonDocument::Indented));
 }
 
 void MetricPanel::copy_csv() {
