@@ -13,6 +13,7 @@ set(viewer_mesh_sources src/render/mesh_arrays.cpp src/document/viewer_mesh.cpp 
 set(viewer_qt_sources
   src/app/app_options.cpp
   src/app/benchmark.cpp
+  src/app/benchmark_live.cpp
   src/app/headless.cpp
   src/app/job_runner.cpp
   src/app/main_window.cpp

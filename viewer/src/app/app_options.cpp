@@ -58,7 +58,8 @@ QString usage_text() {
       "  --benchmark-fps MESH           measure frame rates on MESH and exit\n"
       "  --subdivide N                  Loop-subdivide the benchmark mesh N times first\n"
       "  --frames N                     frames per measurement (default 40)\n"
-      "  --proxy-triangles N            size of the motion proxy (default 50000)\n");
+      "  --proxy-triangles N            size of the motion proxy (default 50000)\n"
+      "  --benchmark-live MESH          time slider releases → preview → metric rows on MESH\n");
 }
 
 int choose_samples(const AppOptions& options, const QString& renderer) {
@@ -125,6 +126,7 @@ const std::vector<OptionSpec>& option_table() {
       {"--screenshot", true, text_option(&AppOptions::screenshot)},
       {"--session", true, text_option(&AppOptions::session)},
       {"--benchmark-fps", true, text_option(&AppOptions::benchmark_mesh)},
+      {"--benchmark-live", true, text_option(&AppOptions::live_mesh)},
       {"--layout", true, key_option("--layout", &AppOptions::layout, layout_from_key, "single, pair or compare")},
       {"--colormap", true,
        key_option(

@@ -40,6 +40,8 @@ struct AppOptions {
   int frames = 40;
   int proxy_triangles = 0;  // 0: the default budget
 
+  QString live_mesh;  // measure the slider → metrics loop on this mesh and exit
+
   int samples = -1;  // multisampling of the views; -1: chosen for the renderer
 };
 

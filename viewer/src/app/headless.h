@@ -44,6 +44,9 @@ int run_screenshot(const PluginRegistry& registry, const AppOptions& options);
 // in benchmark.cpp. --subdivide uses the registry's subdivision filter; renderer
 // is the OpenGL renderer's name, for the report.
 int run_benchmark(const PluginRegistry& registry, const AppOptions& options, const QString& renderer);
+// --benchmark-live: slider releases on the mesh, timed up to the metric rows; in
+// benchmark_live.cpp.
+int run_live_benchmark(const PluginRegistry& registry, const AppOptions& options);
 
 struct PixelStats {
   int distinct_colours = 0;  // of a coarse (5 bits per channel) quantisation

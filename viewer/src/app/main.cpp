@@ -118,5 +118,6 @@ int main(int argc, char** argv) {
   }
   if (!options->screenshot.isEmpty()) return run_screenshot(registry, *options);
   if (!options->benchmark_mesh.isEmpty()) return run_benchmark(registry, *options, renderer);
+  if (!options->live_mesh.isEmpty()) return run_live_benchmark(registry, *options);
   return run_window(registry, *options);
 }

@@ -52,6 +52,8 @@ class SmoothingPanel : public QWidget {
   QSlider* slider() const { return slider_; }
   QPushButton* apply_button() const { return apply_; }
   int debounce_ms() const { return debounce_.interval(); }
+  // True while a slider change waits for its preview request.
+  bool request_pending() const { return debounce_.isActive(); }
   // Shows how the last preview went ("preview: 12 ms").
   void set_status(const QString& text);
 
