@@ -197,12 +197,14 @@ const char* range_mode_key(RangeMode mode) {
       return "fixed";
     case RangeMode::Shared:
       return "shared";
+    case RangeMode::Percentile:
+      return "percentile";
   }
   return "automatic";
 }
 
 std::optional<RangeMode> range_mode_from_key(std::string_view key) {
-  for (RangeMode mode : {RangeMode::Automatic, RangeMode::Fixed, RangeMode::Shared})
+  for (RangeMode mode : {RangeMode::Automatic, RangeMode::Fixed, RangeMode::Shared, RangeMode::Percentile})
     if (key == range_mode_key(mode)) return mode;
   return std::nullopt;
 }
@@ -220,5 +222,37 @@ ValueRange finite_range(const std::vector<double>& values) {
 }
 
 ValueRange merge(const ValueRange& a, const ValueRange& b) { return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; }
+
+ValueRange percentile_range(const std::vector<double>& values, double percent) {
+  std::vector<double> finite;
+  finite.reserve(values.size());
+  for (double v : values)
+    if (std::isfinite(v)) finite.push_back(v);
+  if (finite.empty()) return {0, 0};
+  const double p = std::isnan(percent) ? 0.0 : std::clamp(percent, 0.0, 50.0);
+  const std::size_t n = finite.size();
+  // Nearest rank: the smallest value with at least p % of the values at or below it.
+  auto rank = [n](double share) {
+    const auto r = static_cast<std::size_t>(std::ceil(share / 100.0 * static_cast<double>(n)));
+    return std::min(n - 1, r == 0 ? 0 : r - 1);
+  };
+  const std::size_t lo_rank = rank(p);
+  const std::size_t hi_rank = std::max(lo_rank, p == 0 ? n - 1 : rank(100.0 - p));
+  std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(lo_rank), finite.end());
+  const double lo = finite[lo_rank];
+  std::nth_element(finite.begin() + static_cast<std::ptrdiff_t>(lo_rank),
+                   finite.begin() + static_cast<std::ptrdiff_t>(hi_rank), finite.end());
+  return {lo, finite[hi_rank]};
+}
+
+OutsideCounts count_outside(const std::vector<double>& values, const ValueRange& range) {
+  OutsideCounts out;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    out.below += v < range.lo;
+    out.above += v > range.hi;
+  }
+  return out;
+}
 
 }  // namespace meshqa

@@ -587,6 +587,40 @@ class ViewerGui : public QObject {
     QVERIFY2(mepp.fraction_on_map > 0.05, qPrintable(QString::number(mepp.fraction_on_map)));
   }
 
+  void percentile_clamp_and_log_scale_change_the_legend() {
+    open_and_smooth();
+    wait_metrics();
+    window_->action("layout-compare")->trigger();
+    window_->metrics().select("hausdorff", "distance_to_reference");
+    MeshView* map = window_->compare().view(CompareView::MapPane);
+    QVERIFY(map->field());
+    QCOMPARE(map->scale().outside.below + map->scale().outside.above, std::size_t(0));  // min-max
+    QVERIFY(!legend_text(*map->field(), map->scale()).contains("below"));
+    const QImage before = map->grabFramebuffer();
+
+    window_->compare().set_clamp_percent(5);
+    window_->action("range-percentile")->trigger();
+    const ValueRange expected = percentile_range(map->field()->values, 5);
+    QCOMPARE(map->scale().range.lo, expected.lo);
+    QCOMPARE(map->scale().range.hi, expected.hi);
+    QVERIFY(expected.lo > map->field()->range.lo && expected.hi < map->field()->range.hi);
+    const OutsideCounts outside = count_outside(map->field()->values, expected);
+    QCOMPARE(map->scale().outside.below, outside.below);
+    QCOMPARE(map->scale().outside.above, outside.above);
+    QVERIFY(outside.above >= map->field()->values.size() / 25);  // about 5 %
+    QVERIFY(legend_text(*map->field(), map->scale()).contains("below"));
+    QVERIFY(map->grabFramebuffer() != before);  // the legend and the colours changed
+
+    window_->action("log-scale")->trigger();
+    QVERIFY(map->style().log_scale && map->scale().log);
+    QVERIFY(legend_text(*map->field(), map->scale()).contains("log scale"));
+    // Both survive a saved session.
+    const QJsonObject state = window_->compare().state();
+    QCOMPARE(state.value("range").toString(), QStringLiteral("percentile"));
+    QCOMPARE(state.value("clamp_percent").toDouble(), 5.0);
+    QVERIFY(state.value("log_scale").toBool());
+  }
+
   void linked_cameras_follow_and_unlink() {
     open_and_smooth();
     CompareView& compare = window_->compare();

@@ -19,6 +19,7 @@
 #include "meshqa/progress.h"
 #include "panels/param_form.h"
 #include "render/camera.h"
+#include "render/legend.h"
 #include "render/lod_proxy.h"
 #include "test_main.h"
 
@@ -142,6 +143,42 @@ class ViewerUnits : public QObject {
     const ValueRange m = merge({0, 1}, {-2, 0.5});
     QCOMPARE(m.lo, -2.0);
     QCOMPARE(m.hi, 1.0);
+  }
+
+  void percentile_clamp_and_log_scale() {
+    // 1..100 and one outlier: the 1st percentile (nearest rank, 101 values) is the
+    // 2nd smallest, the 99th the 100th smallest.
+    std::vector<double> v;
+    for (int i = 1; i <= 100; ++i) v.push_back(i);
+    v.push_back(1e6);
+    v.push_back(NAN);
+    const ValueRange r = percentile_range(v, 1.0);
+    QCOMPARE(r.lo, 2.0);
+    QCOMPARE(r.hi, 100.0);
+    const ValueRange whole = percentile_range(v, 0.0);
+    QCOMPARE(whole.lo, 1.0);
+    QCOMPARE(whole.hi, 1e6);
+    const ValueRange middle = percentile_range(v, 50.0);
+    QCOMPARE(middle.lo, middle.hi);  // the median, 51
+    QCOMPARE(middle.lo, 51.0);
+    const OutsideCounts out = count_outside(v, r);
+    QCOMPARE(out.below, std::size_t(1));  // 1
+    QCOMPARE(out.above, std::size_t(1));  // the outlier; NaN is neither
+    QCOMPARE(percentile_range({NAN}, 1.0).hi, 0.0);
+
+    // A log scale over a range that reaches zero starts at the smallest positive value.
+    const auto field = make_field({"d", MapDomain::Distorted, {0.0, 0.001, 0.01, 0.1, 1.0}, "mm"}, "Metric", "m");
+    const ShownScale log = shown_scale(*field, field->range, true);
+    QVERIFY(log.log);
+    QCOMPARE(log.range.lo, 0.001);
+    QCOMPARE(log.outside.below, std::size_t(1));  // the zero, drawn in the low end colour
+    const ShownScale none =
+        shown_scale(*make_field({"d", MapDomain::Distorted, {-2.0, 0.0}, ""}, "M", "m"), {-2.0, 0.0}, true);
+    QVERIFY(!none.log);  // nothing positive: linear after all
+    const QString text = legend_text(*field, log);
+    QVERIFY2(
+        text.contains("Metric") && text.contains("d [mm]") && text.contains("log scale") && text.contains("1 below"),
+        qPrintable(text));
   }
 
   void proxy_is_near_its_budget() {

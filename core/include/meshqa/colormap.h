@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -46,9 +47,10 @@ MESHQA_CORE_EXPORT std::vector<std::uint8_t> colormap_rgba8(ColormapId id);
 
 // How the range [lo, hi] that maps onto the colour bar is chosen.
 enum class RangeMode {
-  Automatic,  // each pane: the finite min and max of its own field
-  Fixed,      // the values the user typed
-  Shared,     // every pane showing a field: the union of their ranges
+  Automatic,   // each pane: the finite min and max of its own field
+  Fixed,       // the values the user typed
+  Shared,      // every pane showing a field: the union of their ranges
+  Percentile,  // each pane: its field's p-th to (100 - p)-th percentile; outliers take the end colours
 };
 
 MESHQA_CORE_EXPORT const char* range_mode_key(RangeMode mode);
@@ -62,5 +64,18 @@ struct ValueRange {
 // Finite min and max of the values; {0, 0} when none is finite.
 MESHQA_CORE_EXPORT ValueRange finite_range(const std::vector<double>& values);
 MESHQA_CORE_EXPORT ValueRange merge(const ValueRange& a, const ValueRange& b);
+
+// The percent-th and (100 - percent)-th percentiles of the finite values (nearest
+// rank), so that one outlier cannot squeeze the rest of a map into one colour.
+// percent is clamped to [0, 50]; 0 gives the finite min and max; {0, 0} when none
+// is finite.
+MESHQA_CORE_EXPORT ValueRange percentile_range(const std::vector<double>& values, double percent);
+
+// How many finite values lie below range.lo and above range.hi.
+struct OutsideCounts {
+  std::size_t below = 0;
+  std::size_t above = 0;
+};
+MESHQA_CORE_EXPORT OutsideCounts count_outside(const std::vector<double>& values, const ValueRange& range);
 
 }  // namespace meshqa

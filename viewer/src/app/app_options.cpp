@@ -41,7 +41,11 @@ QString usage_text() {
       "  --title TEXT                   the window's title\n"
       "  --colormap viridis|coolwarm|mepp\n"
       "  --reversed                     reverse the colour map\n"
-      "  --range automatic|shared       colour range of each pane, or one for all\n"
+      "  --range automatic|shared|percentile\n"
+      "                                 colour range: each pane's min-max, one for all, or\n"
+      "                                 each pane's percentiles (outliers in the end colours)\n"
+      "  --clamp-percent P              the percentile range's p (default 1: 1st to 99th)\n"
+      "  --log-scale                    colour by the logarithm of the values\n"
       "  --colour-all                   colour the reference and distorted panes too\n"
       "  --shading flat|smooth|wireframe\n"
       "  --turn DEGREES                 turn the camera around the vertical axis\n"
@@ -119,6 +123,8 @@ const std::vector<OptionSpec>& option_table() {
       {"--window", false, flag_option(&AppOptions::whole_window)},
       {"--reversed", false, flag_option(&AppOptions::reversed)},
       {"--no-lighting", false, flag_option(&AppOptions::no_lighting)},
+      {"--log-scale", false, flag_option(&AppOptions::log_scale)},
+      {"--clamp-percent", true, int_option("--clamp-percent", 0, 49, &AppOptions::clamp_percent, "a percent in 0..49")},
       {"--colour-all", false, flag_option(&AppOptions::colour_all)},
       {"--map", true, text_option(&AppOptions::map)},
       {"--maps", true, text_option(&AppOptions::maps_file)},

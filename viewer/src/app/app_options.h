@@ -28,6 +28,8 @@ struct AppOptions {
   bool reversed = false;
   bool no_lighting = false;
   bool colour_all = false;
+  bool log_scale = false;
+  int clamp_percent = -1;  // -1: the default
   float turn_degrees = 0;  // camera turned around the vertical axis after fitting
 
   QString screenshot;  // write this PNG and exit

@@ -108,7 +108,9 @@ void apply_view_options(MainWindow& window, const AppOptions& o) {
   if (o.colormap) window.action(QStringLiteral("colormap-%1").arg(colormap_info(*o.colormap).key))->trigger();
   if (o.reversed) window.action("reversed")->setChecked(true);
   if (o.no_lighting) window.action("lighting")->setChecked(false);
+  if (o.clamp_percent >= 0) window.compare().set_clamp_percent(o.clamp_percent);
   if (o.range) window.action(QStringLiteral("range-%1").arg(range_mode_key(*o.range)))->trigger();
+  if (o.log_scale) window.action("log-scale")->setChecked(true);
   if (o.colour_all) window.set_colour_all_panes(true);
 }
 

@@ -12,6 +12,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -262,8 +263,15 @@ void MainWindow::build_style_menus(QMenu* view) {
           &QAction::triggered, this, [this] { compare_->set_range_mode(RangeMode::Automatic); });
   connect(add_action(range, "range-shared", tr("&Shared between panes"), QKeySequence(), true, range_group_),
           &QAction::triggered, this, [this] { compare_->set_range_mode(RangeMode::Shared); });
+  connect(
+      add_action(range, "range-percentile", tr("&Percentile clamp (each pane)"), QKeySequence(), true, range_group_),
+      &QAction::triggered, this, [this] { compare_->set_range_mode(RangeMode::Percentile); });
   connect(add_action(range, "range-fixed", tr("&Fixed…"), QKeySequence(), true, range_group_), &QAction::triggered,
           this, &MainWindow::fixed_range_dialog);
+  range->addSeparator();
+  range->addAction(tr("Set the &clamp percentile…"), this, &MainWindow::clamp_percent_dialog);
+  connect(add_action(range, "log-scale", tr("&Logarithmic scale"), QKeySequence(), true), &QAction::toggled, this,
+          &MainWindow::apply_style_from_menu);
   QAction* colour_all =
       add_action(view, "colour-all", tr("Colour reference and distorted panes too"), QKeySequence(), true);
   colour_all->setToolTip(tr("Show the selected metric's maps on the reference and distorted panes as well"));
@@ -324,6 +332,7 @@ void MainWindow::apply_style_from_menu() {
     if (action(QStringLiteral("colormap-%1").arg(c.key))->isChecked()) style.colormap = c.id;
   style.lighting = action("lighting")->isChecked();
   style.reversed = action("reversed")->isChecked();
+  style.log_scale = action("log-scale")->isChecked();
   compare_->set_style(style);
 }
 
@@ -332,11 +341,13 @@ void MainWindow::sync_menus() {
   const ViewStyle& style = compare_->style();
   const QSignalBlocker block_lighting(action("lighting"));
   const QSignalBlocker block_reversed(action("reversed"));
+  const QSignalBlocker block_log(action("log-scale"));
   action(QStringLiteral("shading-%1").arg(shading_key(style.shading)))->setChecked(true);
   action(QStringLiteral("colormap-%1").arg(colormap_info(style.colormap).key))->setChecked(true);
   action(QStringLiteral("range-%1").arg(range_mode_key(compare_->range_mode())))->setChecked(true);
   action("lighting")->setChecked(style.lighting);
   action("reversed")->setChecked(style.reversed);
+  action("log-scale")->setChecked(style.log_scale);
 }
 
 void MainWindow::log(const QString& text, bool error) {
@@ -921,10 +932,23 @@ void MainWindow::fixed_range_dialog() {
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
   form->addRow(buttons);
   if (dialog.exec() != QDialog::Accepted || lo->value() > hi->value()) {
-    action(compare_->range_mode() == RangeMode::Shared ? "range-shared" : "range-automatic")->setChecked(true);
+    action(QStringLiteral("range-%1").arg(range_mode_key(compare_->range_mode())))->setChecked(true);
     return;
   }
   compare_->set_range_mode(RangeMode::Fixed, {lo->value(), hi->value()});
+}
+
+void MainWindow::clamp_percent_dialog() {
+  bool ok = false;
+  const double percent = QInputDialog::getDouble(
+      this, tr("Percentile clamp"),
+      tr("Each pane shows its p-th to (100 − p)-th percentile; the values outside take the end colours and are "
+         "counted in the legend.\np (percent):"),
+      compare_->clamp_percent(), 0.0, 49.0, 2, &ok);
+  if (!ok) return;
+  compare_->set_clamp_percent(percent);
+  compare_->set_range_mode(RangeMode::Percentile);
+  action("range-percentile")->setChecked(true);
 }
 
 void MainWindow::about_plugins() {

@@ -124,6 +124,7 @@ class MainWindow : public QMainWindow {
   void screenshot_dialog();
   void session_dialog(bool save);
   void fixed_range_dialog();
+  void clamp_percent_dialog();
   void remember_recent(const QStringList& paths);
   void fill_recent_menu();
   void about_plugins();

@@ -9,6 +9,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 namespace meshqa::viewer {
 namespace {
@@ -189,6 +190,9 @@ void CompareView::update_ranges() {
       case RangeMode::Shared:
         v->set_range(shared.value_or(v->field()->range));
         break;
+      case RangeMode::Percentile:
+        v->set_range(percentile_range(v->field()->values, clamp_percent_));
+        break;
     }
   }
 }
@@ -201,6 +205,11 @@ void CompareView::set_style(const ViewStyle& style) {
 void CompareView::set_range_mode(RangeMode mode, const ValueRange& fixed) {
   range_mode_ = mode;
   if (mode == RangeMode::Fixed) fixed_range_ = fixed;
+  update_ranges();
+}
+
+void CompareView::set_clamp_percent(double percent) {
+  clamp_percent_ = std::clamp(percent, 0.0, 50.0);
   update_ranges();
 }
 
@@ -291,7 +300,9 @@ QJsonObject CompareView::state() const {
       {"lighting", style_.lighting},
       {"colormap", colormap_info(style_.colormap).key},
       {"reversed", style_.reversed},
+      {"log_scale", style_.log_scale},
       {"range", range_mode_key(range_mode_)},
+      {"clamp_percent", clamp_percent_},
       {"fixed_range", QJsonArray{fixed_range_.lo, fixed_range_.hi}},
   };
 }
@@ -303,7 +314,10 @@ void CompareView::restore_state(const QJsonObject& state) {
   style.lighting = state.value("lighting").toBool(style.lighting);
   if (auto c = colormap_from_key(state.value("colormap").toString().toStdString())) style.colormap = *c;
   style.reversed = state.value("reversed").toBool(style.reversed);
+  style.log_scale = state.value("log_scale").toBool(style.log_scale);
   set_style(style);
+  const double percent = state.value("clamp_percent").toDouble(clamp_percent_);
+  if (std::isfinite(percent)) clamp_percent_ = std::clamp(percent, 0.0, 50.0);
   const QJsonArray fixed = state.value("fixed_range").toArray();
   ValueRange range = fixed_range_;
   if (fixed.size() == 2 && fixed[0].toDouble() <= fixed[1].toDouble())

@@ -92,6 +92,9 @@ class CompareView : public QWidget {
   void set_range_mode(RangeMode mode, const ValueRange& fixed = {});
   RangeMode range_mode() const { return range_mode_; }
   const ValueRange& fixed_range() const { return fixed_range_; }
+  // The percentile mode's clamp: each pane shows its p-th to (100 - p)-th percentile.
+  void set_clamp_percent(double percent);
+  double clamp_percent() const { return clamp_percent_; }
 
   // Flip shows the distorted mesh where the reference was and vice versa.
   void set_flipped(bool flipped);
@@ -135,6 +138,7 @@ class CompareView : public QWidget {
   ViewStyle style_;
   RangeMode range_mode_ = RangeMode::Automatic;
   ValueRange fixed_range_{0, 1};
+  double clamp_percent_ = 1.0;
   bool flipped_ = false;
   bool camera_initialised_ = false;
   bool camera_placed_ = false;  // moved by hand or restored: no automatic refit

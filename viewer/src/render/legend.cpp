@@ -5,6 +5,7 @@
 #include <QLinearGradient>
 #include <QPainter>
 #include <QPainterPath>
+#include <QStringList>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,6 +23,45 @@ QString short_number(double value) {
   return QString::number(value, 'g', 4);
 }
 
+ShownScale shown_scale(const ScalarField& field, const ValueRange& range, bool log) {
+  ShownScale s{range, log, {}};
+  if (log && s.range.lo <= 0) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (double v : field.values)
+      if (std::isfinite(v) && v > 0 && v <= s.range.hi) smallest = std::min(smallest, v);
+    if (std::isfinite(smallest))
+      s.range.lo = smallest;
+    else
+      s.log = false;
+  }
+  s.outside = count_outside(field.values, s.range);
+  return s;
+}
+
+namespace {
+
+QString outside_text(const OutsideCounts& outside) {
+  if (outside.below == 0 && outside.above == 0) return {};
+  return QStringLiteral("%L1 below · %L2 above").arg(outside.below).arg(outside.above);
+}
+
+}  // namespace
+
+QString legend_text(const ScalarField& field, const ShownScale& scale) {
+  QStringList lines{field.metric,
+                    field.unit.isEmpty() ? field.name : QStringLiteral("%1 [%2]").arg(field.name, field.unit)};
+  lines << QStringLiteral("Shown: %1 … %2%3")
+               .arg(QString::fromStdString(format_number(scale.range.lo)),
+                    QString::fromStdString(format_number(scale.range.hi)),
+                    scale.log ? QStringLiteral(" (log scale)") : QString());
+  lines << QStringLiteral("Values: %1 … %2 (finite min, max)")
+               .arg(QString::fromStdString(format_number(field.range.lo)),
+                    QString::fromStdString(format_number(field.range.hi)));
+  if (const QString outside = outside_text(scale.outside); !outside.isEmpty())
+    lines << QStringLiteral("Outside the shown range (drawn in the end colours): %1").arg(outside);
+  return lines.join(QLatin1Char('\n'));
+}
+
 QRect legend_rect(const QSize& pane) {
   if (pane.width() < 480 && pane.height() > pane.width()) {
     const int width = std::min(pane.width() - 16, 300);
@@ -35,7 +75,8 @@ QRect legend_rect(const QSize& pane) {
 namespace {
 
 // Title, map name and unit, one line each, elided to the box; returns the y below.
-int draw_titles(QPainter& painter, const QRect& area, const ScalarField& field, int pad, bool one_line) {
+int draw_titles(QPainter& painter, const QRect& area, const ScalarField& field, const ShownScale& scale, int pad,
+                bool one_line) {
   QFont font = painter.font();
   font.setPointSizeF(8);
   QFont bold = font;
@@ -44,19 +85,43 @@ int draw_titles(QPainter& painter, const QRect& area, const ScalarField& field, 
   const int text_width = area.width() - 2 * pad;
   int y = area.top() + pad;
   painter.setPen(QColor(20, 20, 28));
-  auto line = [&](const QString& text, const QFont& f, const QFontMetrics& m) {
+  // A line that does not fit wraps once (map names are long identifiers), then elides.
+  auto line = [&](const QString& text, const QFont& f, const QFontMetrics&) {
     painter.setFont(f);
-    painter.drawText(QRect(area.left() + pad, y, text_width, m.height()), Qt::AlignLeft | Qt::AlignVCenter,
-                     m.elidedText(text, Qt::ElideRight, text_width));
-    y += m.height();
+    const QFontMetrics m = painter.fontMetrics();  // of the device drawn on
+    QString first = text, rest;
+    // elidedText() keeps a few pixels more than horizontalAdvance() counts.
+    const int room = text_width - 4;
+    if (!one_line && m.horizontalAdvance(text) > room) {
+      int fit = 1;
+      while (fit < text.size() && m.horizontalAdvance(text.left(fit + 1)) <= room) ++fit;
+      // At a word's end when there is one: "distance_to_" / "reference".
+      const auto cut =
+          std::max(text.lastIndexOf(QLatin1Char('_'), fit - 1), text.lastIndexOf(QLatin1Char(' '), fit - 1));
+      if (cut > 0) fit = static_cast<int>(cut) + 1;
+      first = text.left(fit);
+      rest = text.mid(fit);
+    }
+    for (const QString& part : {first, rest}) {
+      if (part.isEmpty()) continue;
+      painter.drawText(QRect(area.left() + pad, y, text_width, m.height()), Qt::AlignLeft | Qt::AlignVCenter,
+                       m.elidedText(part, Qt::ElideRight, text_width));
+      y += m.height();
+    }
   };
   const QString unit = field.unit.isEmpty() ? QString() : QStringLiteral("[%1]").arg(field.unit);
+  QStringList notes;
+  if (scale.log) notes << QStringLiteral("log scale");
+  if (scale.outside.below > 0) notes << QStringLiteral("▼ %L1 below").arg(scale.outside.below);
+  if (scale.outside.above > 0) notes << QStringLiteral("▲ %L1 above").arg(scale.outside.above);
   if (one_line) {
-    line(QStringLiteral("%1 · %2 %3").arg(field.metric, field.name, unit), bold, bfm);
+    QStringList parts{QStringLiteral("%1 · %2 %3").arg(field.metric, field.name, unit)};
+    line((parts + notes).join(QStringLiteral(" · ")), bold, bfm);
   } else {
     line(field.metric, bold, bfm);
     line(field.name, font, fm);
     if (!unit.isEmpty()) line(unit, font, fm);
+    for (const QString& note : notes) line(note, font, fm);
   }
   painter.setFont(font);
   return y;
@@ -64,7 +129,8 @@ int draw_titles(QPainter& painter, const QRect& area, const ScalarField& field, 
 
 // The bar runs along `bar`: upwards when vertical, rightwards when horizontal.
 void draw_bar_and_labels(QPainter& painter, const QRectF& bar, const QRectF& histogram, bool vertical,
-                         const ScalarField& field, const ValueRange& shown, ColormapId colormap, bool reversed) {
+                         const ScalarField& field, const ShownScale& scale, ColormapId colormap, bool reversed) {
+  const ValueRange& shown = scale.range;
   const QFontMetrics fm(painter.font());
   const QPointF from = vertical ? bar.bottomLeft() : bar.topLeft();
   const QPointF to = vertical ? bar.topLeft() : bar.topRight();
@@ -76,11 +142,16 @@ void draw_bar_and_labels(QPainter& painter, const QRectF& bar, const QRectF& his
 
   const Histogram& h = field.histogram;
   const std::size_t peak = h.counts.empty() ? 0 : *std::max_element(h.counts.begin(), h.counts.end());
-  const double span = shown.hi - shown.lo;
-  auto at = [&](double v, double length) {
-    const double t = span > 0 ? std::clamp((v - shown.lo) / span, 0.0, 1.0) : 0.5;
-    return t * length;
+  // Where a value falls on the bar, in [0, 1], as the shader maps it.
+  auto position = [&](double v) {
+    if (scale.log) {
+      const double span = std::log(shown.hi) - std::log(shown.lo);
+      return v > 0 && span > 0 ? std::clamp((std::log(v) - std::log(shown.lo)) / span, 0.0, 1.0) : 0.0;
+    }
+    const double span = shown.hi - shown.lo;
+    return span > 0 ? std::clamp((v - shown.lo) / span, 0.0, 1.0) : 0.5;
   };
+  auto at = [&](double v, double length) { return position(v) * length; };
   painter.setPen(Qt::NoPen);
   painter.setBrush(QColor(60, 64, 76, 170));
   const double width = h.counts.empty() ? 0 : (h.max - h.min) / static_cast<double>(h.counts.size());
@@ -104,7 +175,7 @@ void draw_bar_and_labels(QPainter& painter, const QRectF& bar, const QRectF& his
   painter.setBrush(Qt::NoBrush);
   painter.setPen(QColor(20, 20, 28));
   for (double t : {0.0, 0.5, 1.0}) {
-    const double v = shown.lo + t * span;
+    const double v = scale.log ? shown.lo * std::pow(shown.hi / shown.lo, t) : shown.lo + t * (shown.hi - shown.lo);
     const QString text = short_number(v);
     if (vertical) {
       const double y = bar.bottom() - t * bar.height();
@@ -123,7 +194,7 @@ void draw_bar_and_labels(QPainter& painter, const QRectF& bar, const QRectF& his
 
 }  // namespace
 
-void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field, const ValueRange& shown,
+void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field, const ShownScale& scale,
                  ColormapId colormap, bool reversed) {
   painter.save();
   painter.setRenderHint(QPainter::Antialiasing, true);
@@ -132,7 +203,7 @@ void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field,
   painter.fillPath(frame, QColor(255, 255, 255, 170));
   const int pad = 7;
   const bool vertical = area.height() > area.width();
-  const int y = draw_titles(painter, area, field, pad, !vertical);
+  const int y = draw_titles(painter, area, field, scale, pad, !vertical);
   const QFontMetrics fm(painter.font());
   if (vertical) {
     const int top = y + fm.height() / 2 + 4;
@@ -142,13 +213,13 @@ void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field,
       const int bar_left = std::max(area.left() + pad + 20, area.right() - pad - label_width - 12 - 6);
       const QRectF bar(bar_left, top, 12, bottom - top);
       const QRectF histogram(area.left() + pad, top, bar.left() - area.left() - pad - 2, bar.height());
-      draw_bar_and_labels(painter, bar, histogram, true, field, shown, colormap, reversed);
+      draw_bar_and_labels(painter, bar, histogram, true, field, scale, colormap, reversed);
     }
   } else {
     const int bar_top = area.bottom() - pad - fm.height() - 3 - 10;
     const QRectF bar(area.left() + pad + 8, bar_top, area.width() - 2 * pad - 16, 10);
     const QRectF histogram(bar.left(), y + 2, bar.width(), bar_top - y - 4);
-    if (histogram.height() >= 8) draw_bar_and_labels(painter, bar, histogram, false, field, shown, colormap, reversed);
+    if (histogram.height() >= 8) draw_bar_and_labels(painter, bar, histogram, false, field, scale, colormap, reversed);
   }
   painter.restore();
 }

@@ -15,13 +15,27 @@ class QPainter;
 
 namespace meshqa::viewer {
 
+// The range a pane draws a field with. Under a log scale the low end is the
+// smallest positive value when the range reaches zero or below (log needs a
+// positive range; no positive value: linear after all).
+struct ShownScale {
+  ValueRange range;
+  bool log = false;
+  OutsideCounts outside;  // finite values below and above the range: drawn in the end colours
+};
+ShownScale shown_scale(const ScalarField& field, const ValueRange& range, bool log);
+
+// Everything the legend shows, in full, for its tooltip.
+QString legend_text(const ScalarField& field, const ShownScale& scale);
+
 // Where the legend goes in a pane of that size: along the right side, or along
 // the bottom of a narrow pane.
 QRect legend_rect(const QSize& pane);
 
-// Draws the legend: title, colour bar with the histogram beside it, and the end
-// and middle values of the shown range. A box wider than high gets a horizontal bar.
-void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field, const ValueRange& shown,
+// Draws the legend: title, colour bar with the histogram beside it, the end and
+// middle values of the shown range, and how many values lie outside it. A box
+// wider than high gets a horizontal bar.
+void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field, const ShownScale& scale,
                  ColormapId colormap, bool reversed);
 
 // Short text for a value in a legend or table: 4 significant digits.

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/mesh_view.h"
 
+#include <QHelpEvent>
+#include <QToolTip>
+
 #include <QGuiApplication>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
@@ -45,6 +48,7 @@ uniform bool u_use_scalar;
 uniform bool u_lighting;
 uniform bool u_reversed;
 uniform bool u_wire_pass;
+uniform bool u_log;
 uniform vec2 u_range;
 uniform vec3 u_material;
 uniform sampler2D u_lut;
@@ -52,8 +56,14 @@ out vec4 frag_color;
 
 vec3 field_color() {
   if (isnan(v_scalar)) return vec3(0.55);
-  float span = u_range.y - u_range.x;
-  float t = span > 0.0 ? clamp((v_scalar - u_range.x) / span, 0.0, 1.0) : 0.0;
+  float t;
+  if (u_log) {  // the range is positive here (see shown_scale); zero and below take the low end
+    float span = log(u_range.y) - log(u_range.x);
+    t = v_scalar > 0.0 && span > 0.0 ? clamp((log(v_scalar) - log(u_range.x)) / span, 0.0, 1.0) : 0.0;
+  } else {
+    float span = u_range.y - u_range.x;
+    t = span > 0.0 ? clamp((v_scalar - u_range.x) / span, 0.0, 1.0) : 0.0;
+  }
   if (u_reversed) t = 1.0 - t;
   return texture(u_lut, vec2((t * 255.0 + 0.5) / 256.0, 0.5)).rgb;
 }
@@ -194,18 +204,37 @@ void MeshView::set_field(std::shared_ptr<const ScalarField> field) {
   field_ = std::move(field);
   scalars_dirty_ = true;
   if (field_) range_ = field_->range;
+  update_scale();
   update();
 }
 
 void MeshView::set_range(const ValueRange& shown) {
   if (shown.lo == range_.lo && shown.hi == range_.hi) return;
   range_ = shown;
+  update_scale();
   update();
 }
 
 void MeshView::set_style(const ViewStyle& style) {
+  const bool rescale = style.log_scale != style_.log_scale;
   style_ = style;
+  if (rescale) update_scale();
   update();
+}
+
+void MeshView::update_scale() {
+  scale_ = field_ ? shown_scale(*field_, range_, style_.log_scale) : ShownScale{range_, false, {}};
+}
+
+bool MeshView::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip && field_) {
+    auto* help = static_cast<QHelpEvent*>(event);
+    if (legend_rect(size()).contains(help->pos())) {
+      QToolTip::showText(help->globalPos(), legend_text(*field_, scale_), this);
+      return true;
+    }
+  }
+  return QOpenGLWidget::event(event);
 }
 
 void MeshView::set_camera(const Camera& camera, bool interacting) {
@@ -431,7 +460,8 @@ void MeshView::draw_mesh(const GpuMesh& gpu) {
   p.setUniformValue("u_use_scalar", gpu.has_scalars);
   p.setUniformValue("u_lighting", style_.lighting);
   p.setUniformValue("u_reversed", style_.reversed);
-  p.setUniformValue("u_range", QVector2D(static_cast<float>(range_.lo), static_cast<float>(range_.hi)));
+  p.setUniformValue("u_log", scale_.log);
+  p.setUniformValue("u_range", QVector2D(static_cast<float>(scale_.range.lo), static_cast<float>(scale_.range.hi)));
   p.setUniformValue("u_material", QVector3D(material_.redF(), material_.greenF(), material_.blueF()));
   p.setUniformValue("u_lut", 0);
   p.setUniformValue("u_wire_pass", false);
@@ -539,7 +569,7 @@ void MeshView::draw_overlay() {
   if (drew_proxy_) detail += tr(" · moving: %L1-triangle proxy").arg(drawn_triangles_);
   painter.drawText(box, Qt::AlignLeft | Qt::AlignBottom, detail);
   if (field_ && uploaded_.full.has_scalars)
-    draw_legend(painter, legend_rect(size()), *field_, range_, style_.colormap, style_.reversed);
+    draw_legend(painter, legend_rect(size()), *field_, scale_, style_.colormap, style_.reversed);
 }
 
 void MeshView::edited(bool interacting) {

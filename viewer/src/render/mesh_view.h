@@ -38,6 +38,7 @@ struct ViewStyle {
   bool lighting = true;
   ColormapId colormap = ColormapId::Viridis;
   bool reversed = false;
+  bool log_scale = false;  // colours by log10 of the value
 };
 
 class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
@@ -55,6 +56,8 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   const std::shared_ptr<const RenderData>& geometry() const { return data_; }
   const std::shared_ptr<const ScalarField>& field() const { return field_; }
   const ValueRange& range() const { return range_; }
+  // The range as drawn: positive under a log scale, with the values outside it.
+  const ShownScale& scale() const { return scale_; }
   const ViewStyle& style() const { return style_; }
 
   const Camera& camera() const { return camera_; }
@@ -98,6 +101,7 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void cameraEdited(const meshqa::viewer::Camera& camera, bool interacting);
 
  protected:
+  bool event(QEvent* event) override;  // the legend's tooltip has its whole text
   void initializeGL() override;
   void paintGL() override;
   void mousePressEvent(QMouseEvent* event) override;
@@ -140,7 +144,9 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   std::shared_ptr<const RenderData> data_;
   std::shared_ptr<const ScalarField> field_;
   QColor material_{180, 188, 204};
+  void update_scale();
   ValueRange range_;
+  ShownScale scale_;
   ViewStyle style_;
   QString detail_;
   Camera camera_;
