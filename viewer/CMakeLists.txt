@@ -26,12 +26,15 @@ set(viewer_qt_sources
   src/panels/metric_panel.cpp
   src/panels/models_panel.cpp
   src/panels/param_form.cpp
+  src/panels/pick_panel.cpp
   src/panels/smoothing_panel.cpp
   src/render/camera.cpp
   src/render/compare_view.cpp
   src/render/legend.cpp
   src/render/lod_proxy.cpp
+  src/render/mesh_shaders.cpp
   src/render/mesh_view.cpp
+  src/render/picking.cpp
   src/render/render_data.cpp
 )
 add_library(meshqa_viewer_lib STATIC ${viewer_mesh_sources} ${viewer_qt_sources})

@@ -26,6 +26,7 @@
 #include "meshqa/registry.h"
 #include "panels/metric_panel.h"
 #include "panels/param_form.h"
+#include "panels/pick_panel.h"
 #include "panels/smoothing_panel.h"
 #include "test_main.h"
 
@@ -619,6 +620,45 @@ class ViewerGui : public QObject {
     QCOMPARE(state.value("range").toString(), QStringLiteral("percentile"));
     QCOMPARE(state.value("clamp_percent").toDouble(), 5.0);
     QVERIFY(state.value("log_scale").toBool());
+  }
+
+  void a_click_picks_a_vertex_in_every_linked_pane() {
+    open_and_smooth();
+    wait_metrics();
+    window_->action("layout-compare")->trigger();
+    window_->metrics().select("hausdorff", "distance_to_reference");
+    QTest::qWait(100);
+    MeshView* dist = window_->compare().view(CompareView::DistortedPane);
+    // A vertex on the front of the mesh, and where it is drawn.
+    const auto front = dist->pick_at(QPointF(dist->width() / 2.0, dist->height() / 2.0));
+    QVERIFY(front);
+    const int v = static_cast<int>(front->vertex);
+    const float* p = &dist->geometry()->positions[3 * static_cast<std::size_t>(v)];
+    const QVector3D ndc = dist->mvp().map(QVector3D(p[0], p[1], p[2]));
+    const QPoint at(static_cast<int>(std::lround((ndc.x() + 1) * dist->width() / 2)),
+                    static_cast<int>(std::lround((1 - ndc.y()) * dist->height() / 2)));
+    QTest::mouseClick(dist, Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(window_->compare().pick().vertex, v);
+    for (CompareView::Pane pane : {CompareView::ReferencePane, CompareView::DistortedPane, CompareView::MapPane})
+      QCOMPARE(window_->compare().view(pane)->marked_vertex(), v);  // versions correspond vertex for vertex
+    const QString readout = window_->pick_panel().text();
+    const MetricResult* hausdorff = window_->metrics().result("hausdorff");
+    const VertexMap* map = hausdorff->find_map("distance_to_reference");
+    QVERIFY2(readout.contains(QStringLiteral("Picked vertex %1").arg(v)), qPrintable(readout));
+    QVERIFY2(readout.contains(
+                 QStringLiteral("Hausdorff distance · distance_to_reference (on the distorted mesh): %1 %2")
+                     .arg(short_number(map->values[static_cast<std::size_t>(v)]), QString::fromStdString(map->unit))),
+             qPrintable(readout));
+    QVERIFY(readout.contains("mesh units from the reference's"));
+    // A second click on it clears the pick; Esc clears a new one.
+    QTest::mouseClick(dist, Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(window_->compare().pick().vertex, -1);
+    QCOMPARE(window_->compare().view(CompareView::MapPane)->marked_vertex(), -1);
+    QTest::mouseClick(dist, Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(window_->compare().pick().vertex, v);
+    QTest::keyClick(window_.get(), Qt::Key_Escape);
+    QCOMPARE(window_->compare().pick().vertex, -1);
+    QVERIFY(window_->pick_panel().text().startsWith("Click a vertex"));
   }
 
   void linked_cameras_follow_and_unlink() {

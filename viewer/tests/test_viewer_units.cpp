@@ -21,6 +21,7 @@
 #include "render/camera.h"
 #include "render/legend.h"
 #include "render/lod_proxy.h"
+#include "render/picking.h"
 #include "test_main.h"
 
 namespace meshqa::viewer {
@@ -179,6 +180,30 @@ class ViewerUnits : public QObject {
     QVERIFY2(
         text.contains("Metric") && text.contains("d [mm]") && text.contains("log scale") && text.contains("1 below"),
         qPrintable(text));
+  }
+
+  void picking_finds_the_front_vertex() {
+    // Two unit squares facing the viewer, at z = 0 and, behind it, z = 0.5; the
+    // identity maps them straight to normalised device coordinates (z: near -1).
+    std::vector<float> p = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 0.5f, 1, 0, 0.5f, 1, 1, 0.5f, 0, 1, 0.5f};
+    std::vector<std::uint32_t> t = {4, 5, 6, 4, 6, 7, 0, 1, 2, 0, 2, 3};
+    const auto squares = render_data_from_arrays(p, t);
+    const auto hit = pick_vertex(*squares, QMatrix4x4(), QPointF(0.9, 0.8));
+    QVERIFY(hit);
+    QCOMPARE(hit->vertex, 2u);  // (1, 1, 0): the front square's corner nearest to the hit
+    QVERIFY(std::abs(hit->point.z()) < 1e-6f);
+    QCOMPARE(pick_vertex(*squares, QMatrix4x4(), QPointF(0.1, 0.05))->vertex, 0u);
+    QVERIFY(!pick_vertex(*squares, QMatrix4x4(), QPointF(1.5, 0.5)));  // off the mesh
+    QVERIFY(!pick_vertex(*squares, QMatrix4x4(), QPointF(-0.2, 0.5)));
+    // A camera looking from behind (z flipped) sees the back square first.
+    QMatrix4x4 behind;
+    behind.scale(1, 1, -1);
+    QCOMPARE(pick_vertex(*squares, behind, QPointF(0.9, 0.8))->vertex, 6u);
+
+    // Correspondence: the same index between versions, the nearest vertex otherwise.
+    const auto front = render_data_from_arrays({0, 0, 0, 1, 0, 0, 1, 1, 0}, {0, 1, 2});
+    QCOMPARE(corresponding_vertex(*squares, 5, *squares), 5u);
+    QCOMPARE(corresponding_vertex(*squares, 6, *front), 2u);  // (1, 1, 0.5) → (1, 1, 0)
   }
 
   void proxy_is_near_its_budget() {

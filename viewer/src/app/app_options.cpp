@@ -49,6 +49,8 @@ QString usage_text() {
       "  --colour-all                   colour the reference and distorted panes too\n"
       "  --shading flat|smooth|wireframe\n"
       "  --turn DEGREES                 turn the camera around the vertical axis\n"
+      "  --preview STRENGTH             move the smoothing slider there: a live preview, with its metrics\n"
+      "  --pick VERTEX                  pick a vertex of the distorted mesh: marked, and read out\n"
       "  --no-lighting                  show map colours unshaded\n"
       "  --samples N                    multisampling, 0 to 16 (default 4; 0 on software\n"
       "                                 OpenGL such as llvmpipe, except for screenshots)\n"
@@ -147,6 +149,14 @@ const std::vector<OptionSpec>& option_table() {
              return mode == RangeMode::Fixed ? std::nullopt : mode;
            },
            "automatic or shared")},
+      {"--pick", true, int_option("--pick", 0, 2147483647, &AppOptions::pick, "a vertex index")},
+      {"--preview", true,
+       [](AppOptions& o, const QString& v) -> std::optional<QString> {
+         bool ok = false;
+         o.preview = v.toDouble(&ok);
+         return ok && std::isfinite(o.preview) && o.preview >= 0 ? std::nullopt
+                                                                 : wrong("--preview", v, "a strength of 0 or more");
+       }},
       {"--turn", true,
        [](AppOptions& o, const QString& v) -> std::optional<QString> {
          bool ok = false;
@@ -178,8 +188,9 @@ std::optional<QString> check_combination(const AppOptions& o) {
   if (o.files.size() > 2) return QStringLiteral("at most two meshes: REFERENCE [DISTORTED]");
   if (!o.screenshot.isEmpty() && o.files.isEmpty() && o.session.isEmpty())
     return QStringLiteral("--screenshot needs a mesh to show");
-  if (!o.map.isEmpty() && o.files.size() == 1 && o.session.isEmpty())
-    return QStringLiteral("--map needs a reference and a distorted mesh");
+  // One mesh compares with itself until a preview makes a distorted side.
+  if (!o.map.isEmpty() && o.files.size() == 1 && o.session.isEmpty() && o.preview < 0)
+    return QStringLiteral("--map needs a reference and a distorted mesh (or --preview)");
   return std::nullopt;
 }
 

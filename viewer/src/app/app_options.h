@@ -31,6 +31,8 @@ struct AppOptions {
   bool log_scale = false;
   int clamp_percent = -1;  // -1: the default
   float turn_degrees = 0;  // camera turned around the vertical axis after fitting
+  double preview = -1;     // >= 0: the smoothing slider moved to this strength (a live preview)
+  int pick = -1;           // >= 0: this vertex picked on the distorted pane
 
   QString screenshot;  // write this PNG and exit
   bool whole_window = false;

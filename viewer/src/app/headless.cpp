@@ -13,6 +13,7 @@
 #include "app/main_window.h"
 #include "document/save_file.h"
 #include "panels/metric_panel.h"
+#include "panels/smoothing_panel.h"
 #include "render/compare_view.h"
 
 namespace meshqa::viewer {
@@ -149,9 +150,34 @@ int open_content(MainWindow& window, const AppOptions& o) {
     return 1;
   }
   turn_camera(window, o.turn_degrees);
+  if (o.preview >= 0) {
+    if (!window.smoothing().filter()) {
+      say(QStringLiteral("--preview needs a smoothing filter plugin, and none is loaded"));
+      return 2;
+    }
+    window.smoothing().set_strength(o.preview);
+    const bool shown = wait_until(
+        [&] {
+          return !window.smoothing().request_pending() && !window.preview_pending() && window.preview_mesh() &&
+                 window.metrics().pair().distorted == window.preview_mesh() && !window.metrics().busy();
+        },
+        o.timeout_s * 1000);
+    if (!shown) {
+      say(QStringLiteral("timed out after %1 s waiting for the preview and its metrics").arg(o.timeout_s));
+      return 3;
+    }
+  }
   if (!o.map.isEmpty() && !select_map(window, o.map, &error)) {
     say(error);
     return 1;
+  }
+  if (o.pick >= 0) {
+    const auto& mesh = window.compare().view(CompareView::DistortedPane)->geometry();
+    if (!mesh || static_cast<std::size_t>(o.pick) >= mesh->vertex_count()) {
+      say(QStringLiteral("--pick %1: the distorted mesh has no such vertex").arg(o.pick));
+      return 1;
+    }
+    window.compare().pick_vertex(CompareView::DistortedPane, o.pick);
   }
   return 0;
 }

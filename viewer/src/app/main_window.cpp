@@ -32,6 +32,7 @@
 #include "panels/metric_panel.h"
 #include "panels/models_panel.h"
 #include "panels/param_form.h"
+#include "panels/pick_panel.h"
 #include "panels/smoothing_panel.h"
 
 namespace meshqa::viewer {
@@ -83,7 +84,9 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent) : QMainW
   connect(metrics_, &MetricPanel::settled, this, [this] {
     metrics_->select_default_map();
     update_panes();
+    update_pick();
   });
+  connect(compare_, &CompareView::pickChanged, this, &MainWindow::update_pick);
   connect(metrics_, &MetricPanel::message, this, [this](const QString& text, bool error) { log(text, error); });
   connect(smoothing_, &SmoothingPanel::previewRequested, this, &MainWindow::start_preview);
   connect(smoothing_, &SmoothingPanel::applyRequested, this, &MainWindow::apply_smoothing);
@@ -123,6 +126,7 @@ void MainWindow::build_docks() {
   models_ = new ModelsPanel(document_, this);
   metrics_ = new MetricPanel(registry_, jobs_, document_.results(), this);
   smoothing_ = new SmoothingPanel(registry_, this);
+  pick_ = new PickPanel(this);
   log_ = new QPlainTextEdit(this);
   log_->setObjectName(QStringLiteral("log"));
   log_->setReadOnly(true);
@@ -130,6 +134,7 @@ void MainWindow::build_docks() {
   QDockWidget* models = dock(tr("Models"), QStringLiteral("modelsDock"), models_, Qt::LeftDockWidgetArea);
   dock(tr("Smoothing"), QStringLiteral("smoothingDock"), smoothing_, Qt::LeftDockWidgetArea);
   QDockWidget* metrics = dock(tr("Metrics"), QStringLiteral("metricsDock"), metrics_, Qt::RightDockWidgetArea);
+  dock(tr("Picked vertex"), QStringLiteral("pickDock"), pick_, Qt::RightDockWidgetArea);
   QDockWidget* logs = dock(tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
   resizeDocks({models, metrics}, {270, 430}, Qt::Horizontal);
   resizeDocks({logs}, {110}, Qt::Vertical);
@@ -596,6 +601,13 @@ std::shared_ptr<const ScalarField> MainWindow::field_on(const QString& metric_id
   return nullptr;
 }
 
+void MainWindow::update_pick() {
+  const Version* ref = document_.resolve(Role::Reference);
+  const Version* dist = preview_.version.render ? &preview_.version : document_.resolve(Role::Distorted);
+  pick_->show_pick(compare_->pick(), ref ? ref->render.get() : nullptr, dist ? dist->render.get() : nullptr,
+                   metrics_->results());
+}
+
 void MainWindow::show_map(const QString& metric_id, const QString& map_name) {
   shown_metric_ = metric_id;
   shown_map_ = map_name;
@@ -777,6 +789,10 @@ void MainWindow::job_finished(int id, const QString& title, JobOutcome outcome, 
 }
 
 void MainWindow::cancel_jobs() {
+  if (jobs_.running_count() == 0) {
+    compare_->clear_pick();  // Esc with nothing to cancel
+    return;
+  }
   if (jobs_.foreground_count() > 0) {
     jobs_.cancel_foreground();
     statusBar()->showMessage(tr("Cancelling…"), 3000);

@@ -36,6 +36,7 @@ class Metric;
 namespace meshqa::viewer {
 
 class ModelsPanel;
+class PickPanel;
 class SmoothingPanel;
 
 class MainWindow : public QMainWindow {
@@ -55,6 +56,7 @@ class MainWindow : public QMainWindow {
   MetricPanel& metrics() { return *metrics_; }
   SmoothingPanel& smoothing() { return *smoothing_; }
   ModelsPanel& models() { return *models_; }
+  PickPanel& pick_panel() { return *pick_; }
   JobRunner& jobs() { return jobs_; }
   QPlainTextEdit* log_view() const { return log_; }
   QAction* filter_action(const QString& id) const;
@@ -112,6 +114,7 @@ class MainWindow : public QMainWindow {
   void discard_preview();
   ComparedPair compared_pair() const;
   void update_pair();
+  void update_pick();
   void undo();
   void redo();
   void job_started(int id, const QString& title, bool background);
@@ -143,6 +146,7 @@ class MainWindow : public QMainWindow {
   MetricPanel* metrics_;
   SmoothingPanel* smoothing_;
   ModelsPanel* models_;
+  PickPanel* pick_;
   QPlainTextEdit* log_;
   QProgressBar* progress_;
   QLabel* job_label_;

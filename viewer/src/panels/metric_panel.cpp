@@ -430,6 +430,13 @@ const MetricResult* MetricPanel::result(const std::string& id) const {
   return i < 0 ? nullptr : rows_[static_cast<std::size_t>(i)].result.get();
 }
 
+std::vector<std::pair<const MetricInfo*, const MetricResult*>> MetricPanel::results() const {
+  std::vector<std::pair<const MetricInfo*, const MetricResult*>> out;
+  for (const Row& row : rows_)
+    if (row.result) out.emplace_back(&row.metric->info(), row.result.get());
+  return out;
+}
+
 bool MetricPanel::from_cache(const std::string& id) const {
   const int i = row_of(id);
   return i >= 0 && rows_[static_cast<std::size_t>(i)].cached;

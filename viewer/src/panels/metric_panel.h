@@ -73,6 +73,8 @@ class MetricPanel : public QWidget {
   MetricState state(const std::string& id) const;
   QString status_text(const std::string& id) const;
   const MetricResult* result(const std::string& id) const;
+  // Every metric with a result, in the table's order.
+  std::vector<std::pair<const MetricInfo*, const MetricResult*>> results() const;
   // True when the row's outcome came from the cache rather than a run for this pair.
   bool from_cache(const std::string& id) const;
   // True while any row is waiting or running.

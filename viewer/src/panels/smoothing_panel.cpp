@@ -184,6 +184,10 @@ void SmoothingPanel::rebuild_form() {
   show_strength();
 }
 
+void SmoothingPanel::set_strength(double value) {
+  if (const auto spec = strength_spec()) slider_->setValue(slider_position(*spec, value));
+}
+
 double SmoothingPanel::strength() const {
   const auto spec = strength_spec();
   return spec ? value_at_fraction(*spec, static_cast<double>(slider_->value()) / kSliderSteps) : 0;

@@ -48,6 +48,8 @@ class SmoothingPanel : public QWidget {
   // The typed values of every parameter (strength from the slider).
   std::map<std::string, ParamValue> values() const;
   double strength() const;  // the parameter's value
+  // Moves the slider to the step nearest to the value (which asks for a preview).
+  void set_strength(double value);
   bool live_preview() const;
   QSlider* slider() const { return slider_; }
   QPushButton* apply_button() const { return apply_; }

@@ -102,7 +102,9 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
             [this, s](const Camera& camera, bool interacting) { camera_edited(s, camera, interacting); });
     connect(slots_[s], &PaneWidget::linkToggled, this, [this, s](bool linked) {
       if (linked && camera_initialised_) slots_[s]->view()->set_camera(shared_camera_, false);
+      mark_pick();
     });
+    connect(slots_[s]->view(), &MeshView::vertexClicked, this, [this, s](int vertex) { clicked(s, vertex); });
   }
   blink_timer_.setInterval(kBlinkMs);
   connect(&blink_timer_, &QTimer::timeout, this, [this] { set_flipped(!flipped_); });
@@ -158,6 +160,7 @@ void CompareView::show_contents() {
     w->set_title(c.caption);
   }
   update_ranges();
+  mark_pick();
   // A legend that comes with a metric's map narrows its pane: refit, unless the
   // camera was placed by hand or by a session.
   if (camera_initialised_ && !camera_placed_ && narrowest_aspect() != fitted_aspect_) fit_all();
@@ -332,6 +335,41 @@ void CompareView::restore_state(const QJsonObject& state) {
     camera.from_json(state.value("camera").toObject());
     set_shared_camera(camera);
     camera_placed_ = true;
+  }
+}
+
+void CompareView::clicked(int slot, int vertex) {
+  const auto& on = slots_[slot]->view()->geometry();
+  if (vertex < 0 || !on || (pick_.on == on && pick_.vertex == vertex)) {
+    clear_pick();
+    return;
+  }
+  pick_ = {on, vertex};
+  pick_slot_ = slot;
+  mark_pick();
+  Q_EMIT pickChanged();
+}
+
+void CompareView::pick_vertex(Pane pane, int vertex) { clicked(slot_of(pane), vertex); }
+
+void CompareView::clear_pick() {
+  const bool had = pick_.vertex >= 0;
+  pick_ = {};
+  pick_slot_ = -1;
+  mark_pick();
+  if (had) Q_EMIT pickChanged();
+}
+
+// The picked pane marks the vertex; linked panes mark their corresponding vertex.
+void CompareView::mark_pick() {
+  const bool source_linked = pick_slot_ >= 0 && slots_[pick_slot_]->linked();
+  for (int s = 0; s < 3; ++s) {
+    MeshView* v = slots_[s]->view();
+    const bool marks =
+        pick_.vertex >= 0 && v->geometry() && (s == pick_slot_ || (source_linked && slots_[s]->linked()));
+    v->set_marked_vertex(marks ? static_cast<int>(corresponding_vertex(
+                                     *pick_.on, static_cast<std::uint32_t>(pick_.vertex), *v->geometry()))
+                               : -1);
   }
 }
 

@@ -116,13 +116,27 @@ class CompareView : public QWidget {
   QJsonObject state() const;
   void restore_state(const QJsonObject& state);
 
+  // Picking: a click on a pane's mesh picks its nearest vertex, marked in that pane
+  // and in every linked pane (as the corresponding vertex of the mesh there). A
+  // click on the picked vertex or off the mesh, or clear_pick(), clears it.
+  struct Pick {
+    std::shared_ptr<const RenderData> on;  // the mesh it was picked on
+    int vertex = -1;
+  };
+  const Pick& pick() const { return pick_; }
+  void pick_vertex(Pane pane, int vertex);
+  void clear_pick();
+
  Q_SIGNALS:
   void layoutChanged(meshqa::viewer::Layout layout);
   void flipChanged(bool flipped);
+  void pickChanged();
 
  private:
   void show_contents();
   void update_ranges();
+  void clicked(int slot, int vertex);
+  void mark_pick();
   void camera_edited(int slot, const Camera& camera, bool interacting);
   int slot_of(Pane pane) const;
   void frame(Camera& camera, const RenderData& geometry);
@@ -144,6 +158,8 @@ class CompareView : public QWidget {
   bool camera_placed_ = false;  // moved by hand or restored: no automatic refit
   float fitted_aspect_ = 0;     // of the narrowest pane at the last fit
   Camera shared_camera_;
+  Pick pick_;
+  int pick_slot_ = -1;
   QTimer blink_timer_;
 };
 

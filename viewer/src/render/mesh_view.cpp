@@ -1,96 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/mesh_view.h"
 
-#include <QHelpEvent>
-#include <QToolTip>
-
 #include <QGuiApplication>
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QOpenGLShaderProgram>
 #include <QPainter>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <cmath>
+
+#include "render/mesh_shaders.h"
 
 namespace meshqa::viewer {
 namespace {
 
 constexpr int kSettleMs = 250;  // still camera for this long: back to full resolution
 int g_samples = -1;             // -1: the default surface format's
-
-const char* kMeshVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in float a_scalar;
-uniform mat4 u_mvp;
-uniform mat4 u_modelview;
-out vec3 v_view_position;
-out vec3 v_normal;
-out float v_scalar;
-void main() {
-  vec4 p = u_modelview * vec4(a_position, 1.0);
-  v_view_position = p.xyz;
-  // The model matrix is a rotation and translation: no inverse transpose needed.
-  v_normal = mat3(u_modelview) * a_normal;
-  v_scalar = a_scalar;
-  gl_Position = u_mvp * vec4(a_position, 1.0);
-}
-)";
-
-const char* kMeshFragmentShader = R"(#version 330 core
-in vec3 v_view_position;
-in vec3 v_normal;
-in float v_scalar;
-uniform bool u_flat;
-uniform bool u_use_scalar;
-uniform bool u_lighting;
-uniform bool u_reversed;
-uniform bool u_wire_pass;
-uniform bool u_log;
-uniform vec2 u_range;
-uniform vec3 u_material;
-uniform sampler2D u_lut;
-out vec4 frag_color;
-
-vec3 field_color() {
-  if (isnan(v_scalar)) return vec3(0.55);
-  float t;
-  if (u_log) {  // the range is positive here (see shown_scale); zero and below take the low end
-    float span = log(u_range.y) - log(u_range.x);
-    t = v_scalar > 0.0 && span > 0.0 ? clamp((log(v_scalar) - log(u_range.x)) / span, 0.0, 1.0) : 0.0;
-  } else {
-    float span = u_range.y - u_range.x;
-    t = span > 0.0 ? clamp((v_scalar - u_range.x) / span, 0.0, 1.0) : 0.0;
-  }
-  if (u_reversed) t = 1.0 - t;
-  return texture(u_lut, vec2((t * 255.0 + 0.5) / 256.0, 0.5)).rgb;
-}
-
-void main() {
-  if (u_wire_pass) {
-    frag_color = vec4(0.12, 0.13, 0.17, 1.0);
-    return;
-  }
-  vec3 base = u_use_scalar ? field_color() : u_material;
-  if (!u_lighting) {
-    frag_color = vec4(base, 1.0);
-    return;
-  }
-  vec3 n = u_flat ? cross(dFdx(v_view_position), dFdy(v_view_position)) : v_normal;
-  n = normalize(n);
-  vec3 to_eye = normalize(-v_view_position);
-  // Two-sided: meshes with inconsistent orientation still look solid.
-  if (dot(n, to_eye) < 0.0) n = -n;
-  vec3 key = normalize(vec3(-0.35, 0.45, 1.0));
-  vec3 fill = normalize(vec3(0.6, -0.25, 0.5));
-  float diffuse = 0.72 * max(dot(n, key), 0.0) + 0.22 * max(dot(n, fill), 0.0);
-  float specular = pow(max(dot(n, normalize(key + to_eye)), 0.0), 48.0);
-  vec3 color = base * (0.24 + diffuse) + vec3(u_use_scalar ? 0.10 : 0.22) * specular;
-  frag_color = vec4(color, 1.0);
-}
-)";
 
 std::unique_ptr<QOpenGLShaderProgram> make_program(const char* vertex, const char* fragment, QString& error) {
   auto program = std::make_unique<QOpenGLShaderProgram>();
@@ -451,10 +380,9 @@ void MeshView::draw_background() {
 
 void MeshView::draw_mesh(const GpuMesh& gpu) {
   const QMatrix4x4 modelview = camera_.view();
-  const QMatrix4x4 mvp = to_area(mesh_area(), width(), height()) * camera_.projection(aspect()) * modelview;
   QOpenGLShaderProgram& p = *mesh_program_;
   p.bind();
-  p.setUniformValue("u_mvp", mvp);
+  p.setUniformValue("u_mvp", mvp());
   p.setUniformValue("u_modelview", modelview);
   p.setUniformValue("u_flat", style_.shading == Shading::Flat);
   p.setUniformValue("u_use_scalar", gpu.has_scalars);
@@ -568,8 +496,49 @@ void MeshView::draw_overlay() {
   QString detail = detail_;
   if (drew_proxy_) detail += tr(" · moving: %L1-triangle proxy").arg(drawn_triangles_);
   painter.drawText(box, Qt::AlignLeft | Qt::AlignBottom, detail);
+  draw_marker(painter);
   if (field_ && uploaded_.full.has_scalars)
     draw_legend(painter, legend_rect(size()), *field_, scale_, style_.colormap, style_.reversed);
+}
+
+QMatrix4x4 MeshView::mvp() const {
+  return to_area(mesh_area(), width(), height()) * camera_.projection(aspect()) * camera_.view();
+}
+
+std::optional<PickHit> MeshView::pick_at(const QPointF& pos) const {
+  if (!data_ || width() <= 0 || height() <= 0) return std::nullopt;
+  const QPointF ndc(2 * pos.x() / width() - 1, 1 - 2 * pos.y() / height());
+  return pick_vertex(*data_, mvp(), ndc);
+}
+
+void MeshView::set_marked_vertex(int vertex) {
+  if (vertex == marked_vertex_) return;
+  marked_vertex_ = vertex;
+  update();
+}
+
+void MeshView::draw_marker(QPainter& painter) {
+  if (marked_vertex_ < 0 || !data_ || static_cast<std::size_t>(marked_vertex_) >= data_->vertex_count()) return;
+  const float* p = &data_->positions[3 * static_cast<std::size_t>(marked_vertex_)];
+  const QVector3D ndc = mvp().map(QVector3D(p[0], p[1], p[2]));
+  const QPointF at((ndc.x() + 1) * width() / 2, (1 - ndc.y()) * height() / 2);
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  painter.setBrush(Qt::NoBrush);
+  painter.setPen(QPen(Qt::white, 4));
+  painter.drawEllipse(at, 7, 7);
+  painter.setPen(QPen(QColor(220, 30, 60), 2));
+  painter.drawEllipse(at, 7, 7);
+  painter.drawLine(at + QPointF(-12, 0), at + QPointF(-8, 0));
+  painter.drawLine(at + QPointF(8, 0), at + QPointF(12, 0));
+  painter.drawLine(at + QPointF(0, -12), at + QPointF(0, -8));
+  painter.drawLine(at + QPointF(0, 8), at + QPointF(0, 12));
+  const QString label = QStringLiteral("#%1").arg(marked_vertex_);
+  const QRectF box(at + QPointF(12, -22), QSizeF(painter.fontMetrics().horizontalAdvance(label) + 8, 16));
+  painter.fillRect(box, QColor(255, 255, 255, 210));
+  painter.setPen(QColor(20, 20, 28));
+  painter.drawText(box, Qt::AlignCenter, label);
+  painter.restore();
 }
 
 void MeshView::edited(bool interacting) {
@@ -596,7 +565,7 @@ void MeshView::settle() {
 }
 
 void MeshView::mousePressEvent(QMouseEvent* event) {
-  last_mouse_ = event->position();
+  last_mouse_ = press_position_ = event->position();
   drag_button_ = event->button();
   event->accept();
 }
@@ -617,9 +586,14 @@ void MeshView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void MeshView::mouseReleaseEvent(QMouseEvent* event) {
+  const bool click = drag_button_ == Qt::LeftButton && event->modifiers() == Qt::NoModifier &&
+                     (event->position() - press_position_).manhattanLength() < 4;
   drag_button_ = Qt::NoButton;
   settle_timer_.start();
   event->accept();
+  if (!click) return;
+  const std::optional<PickHit> hit = pick_at(event->position());
+  Q_EMIT vertexClicked(hit ? static_cast<int>(hit->vertex) : -1);
 }
 
 void MeshView::mouseDoubleClickEvent(QMouseEvent* event) {

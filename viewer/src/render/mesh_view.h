@@ -10,6 +10,7 @@
 #pragma once
 
 #include <QColor>
+#include <QMatrix4x4>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
 #include <QTimer>
@@ -21,6 +22,7 @@
 #include "render/camera.h"
 #include "render/legend.h"
 #include "render/mesh_arrays.h"
+#include "render/picking.h"
 
 class QOpenGLShaderProgram;
 
@@ -96,9 +98,19 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   // Empty while every frame rendered; otherwise what failed (shader, context).
   const QString& gl_error() const { return gl_error_; }
 
+  // The matrix from mesh coordinates to normalised device coordinates, as drawn.
+  QMatrix4x4 mvp() const;
+  // What a click at this widget position picks on the full mesh.
+  std::optional<PickHit> pick_at(const QPointF& pos) const;
+  // Marks a vertex (-1: none) with a ring and its index.
+  void set_marked_vertex(int vertex);
+  int marked_vertex() const { return marked_vertex_; }
+
  Q_SIGNALS:
   // The user moved the camera; interacting is false once it settles.
   void cameraEdited(const meshqa::viewer::Camera& camera, bool interacting);
+  // A left click without a drag: the vertex it picked, or -1 when it missed the mesh.
+  void vertexClicked(int vertex);
 
  protected:
   bool event(QEvent* event) override;  // the legend's tooltip has its whole text
@@ -167,7 +179,10 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   int frames_drawn_ = 0;
   int meshes_uploaded_ = 0;
 
+  void draw_marker(QPainter& painter);
   QPointF last_mouse_;
+  QPointF press_position_;
+  int marked_vertex_ = -1;
   Qt::MouseButton drag_button_ = Qt::NoButton;
   bool interacting_ = false;
   bool hold_interaction_ = false;
