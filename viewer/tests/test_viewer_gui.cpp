@@ -3,6 +3,7 @@
 // generated dialog and through the slider, read the metric panel against the core
 // and the `meshqa` command, undo, cancel, save, and look at the pixels.
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -659,6 +660,35 @@ class ViewerGui : public QObject {
     QTest::keyClick(window_.get(), Qt::Key_Escape);
     QCOMPARE(window_->compare().pick().vertex, -1);
     QVERIFY(window_->pick_panel().text().startsWith("Click a vertex"));
+  }
+
+  void linked_panes_draw_at_one_scale() {
+    open_and_smooth();
+    wait_metrics();
+    window_->action("layout-compare")->trigger();
+    window_->metrics().select("hausdorff", "distance_to_reference");
+    // Panes taller than wide with the legend at the right: the map pane's mesh area
+    // is the narrowest, and the width sets the scale.
+    for (QDockWidget* d : window_->findChildren<QDockWidget*>()) d->hide();
+    window_->resize(1560, 1000);
+    QTest::qWait(200);
+    MeshView* pane = window_->compare().view(CompareView::MapPane);
+    QVERIFY(legend_rect(pane->size()).left() > pane->width() / 2);
+    QVERIFY(pane->mesh_area().width() < pane->mesh_area().height());
+    // The map pane has a legend, which takes part of its height or width: the mesh
+    // must still be drawn at the distorted pane's scale.
+    auto pixels_tall = [](MeshView* view) {
+      const RenderData& g = *view->geometry();
+      const QMatrix4x4 m = view->mvp();
+      const float y0 = m.map(QVector3D(0, g.bbox_min[1], 0)).y(), y1 = m.map(QVector3D(0, g.bbox_max[1], 0)).y();
+      return std::abs(y1 - y0) * view->height() / 2.0;
+    };
+    MeshView* dist = window_->compare().view(CompareView::DistortedPane);
+    MeshView* map = window_->compare().view(CompareView::MapPane);
+    QVERIFY(map->field());
+    QVERIFY(map->mesh_area() != dist->mesh_area());
+    QVERIFY2(std::abs(pixels_tall(map) / pixels_tall(dist) - 1) < 0.005,
+             qPrintable(QStringLiteral("%1 vs %2 px").arg(pixels_tall(map)).arg(pixels_tall(dist))));
   }
 
   void linked_cameras_follow_and_unlink() {

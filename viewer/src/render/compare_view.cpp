@@ -103,8 +103,10 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     connect(slots_[s], &PaneWidget::linkToggled, this, [this, s](bool linked) {
       if (linked && camera_initialised_) slots_[s]->view()->set_camera(shared_camera_, false);
       mark_pick();
+      equalise_zoom();
     });
     connect(slots_[s]->view(), &MeshView::vertexClicked, this, [this, s](int vertex) { clicked(s, vertex); });
+    connect(slots_[s]->view(), &MeshView::areaChanged, this, &CompareView::equalise_zoom);
   }
   blink_timer_.setInterval(kBlinkMs);
   connect(&blink_timer_, &QTimer::timeout, this, [this] { set_flipped(!flipped_); });
@@ -128,6 +130,7 @@ void CompareView::set_layout_mode(Layout layout) {
   for (int s = 0; s < 3; ++s) sizes << (shown(s) ? 1000 / n : 0);
   splitter_->setSizes(sizes);
   update_ranges();
+  equalise_zoom();
   Q_EMIT layoutChanged(layout);
 }
 
@@ -336,6 +339,20 @@ void CompareView::restore_state(const QJsonObject& state) {
     set_shared_camera(camera);
     camera_placed_ = true;
   }
+}
+
+// One camera draws at one scale in every linked pane: the field of view spans the
+// shortest side among their mesh areas, so a pane whose legend takes room does not
+// draw its mesh smaller.
+void CompareView::equalise_zoom() {
+  qreal span = 0;
+  for (int s = 0; s < 3; ++s)
+    if (shown(s) && slots_[s]->linked()) {
+      const QRectF area = slots_[s]->view()->mesh_area();
+      const qreal side = std::min(area.width(), area.height());
+      span = span > 0 ? std::min(span, side) : side;
+    }
+  for (int s = 0; s < 3; ++s) slots_[s]->view()->set_zoom_span(slots_[s]->linked() ? span : 0);
 }
 
 void CompareView::clicked(int slot, int vertex) {

@@ -136,6 +136,7 @@ class CompareView : public QWidget {
   void show_contents();
   void update_ranges();
   void clicked(int slot, int vertex);
+  void equalise_zoom();
   void mark_pick();
   void camera_edited(int slot, const Camera& camera, bool interacting);
   int slot_of(Pane pane) const;

@@ -135,6 +135,7 @@ void MeshView::set_field(std::shared_ptr<const ScalarField> field) {
   if (field_) range_ = field_->range;
   update_scale();
   update();
+  Q_EMIT areaChanged();  // the legend comes or goes
 }
 
 void MeshView::set_range(const ValueRange& shown) {
@@ -203,8 +204,30 @@ QRectF MeshView::mesh_area() const {
   return area;
 }
 
-float MeshView::aspect() const {
+// The field of view spans the shorter side of the mesh area (or the linked panes'
+// span): a square centred there, which the mesh may overflow into the rest.
+QRectF MeshView::draw_area() const {
   const QRectF area = mesh_area();
+  qreal side = std::min(area.width(), area.height());
+  if (zoom_span_ > 0) side = std::min(side, zoom_span_);
+  QRectF square(0, 0, side, side);
+  square.moveCenter(area.center());
+  return square;
+}
+
+void MeshView::set_zoom_span(qreal pixels) {
+  if (pixels == zoom_span_) return;
+  zoom_span_ = pixels;
+  update();
+}
+
+void MeshView::resizeEvent(QResizeEvent* event) {
+  QOpenGLWidget::resizeEvent(event);
+  Q_EMIT areaChanged();
+}
+
+float MeshView::aspect() const {
+  const QRectF area = draw_area();
   return area.height() > 0 ? static_cast<float>(area.width() / area.height()) : 1.0f;
 }
 
@@ -502,7 +525,7 @@ void MeshView::draw_overlay() {
 }
 
 QMatrix4x4 MeshView::mvp() const {
-  return to_area(mesh_area(), width(), height()) * camera_.projection(aspect()) * camera_.view();
+  return to_area(draw_area(), width(), height()) * camera_.projection(aspect()) * camera_.view();
 }
 
 std::optional<PickHit> MeshView::pick_at(const QPointF& pos) const {

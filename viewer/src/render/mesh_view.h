@@ -69,7 +69,11 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   // Where the mesh is drawn, in widget pixels: the pane less a margin at the top,
   // the detail line and the legend, so that a fitted mesh is never under either.
   QRectF mesh_area() const;
-  float aspect() const;  // of mesh_area(): width / height
+  // Linked panes draw at one scale: the field of view spans this many pixels (0:
+  // the shorter side of mesh_area()), centred in mesh_area().
+  void set_zoom_span(qreal pixels);
+  QRectF draw_area() const;
+  float aspect() const;  // of draw_area(): width / height
 
   // True while the camera moves (the proxy, if any, is drawn).
   bool interacting() const { return interacting_; }
@@ -109,11 +113,14 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
  Q_SIGNALS:
   // The user moved the camera; interacting is false once it settles.
   void cameraEdited(const meshqa::viewer::Camera& camera, bool interacting);
+  // mesh_area() may have changed (a resize, a legend that came or went).
+  void areaChanged();
   // A left click without a drag: the vertex it picked, or -1 when it missed the mesh.
   void vertexClicked(int vertex);
 
  protected:
   bool event(QEvent* event) override;  // the legend's tooltip has its whole text
+  void resizeEvent(QResizeEvent* event) override;
   void initializeGL() override;
   void paintGL() override;
   void mousePressEvent(QMouseEvent* event) override;
@@ -183,6 +190,7 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   QPointF last_mouse_;
   QPointF press_position_;
   int marked_vertex_ = -1;
+  qreal zoom_span_ = 0;
   Qt::MouseButton drag_button_ = Qt::NoButton;
   bool interacting_ = false;
   bool hold_interaction_ = false;
