@@ -182,6 +182,29 @@ class ViewerGui : public QObject {
     QCOMPARE(doc().resolve(Role::Reference)->vertices, std::size_t(2503));
   }
 
+  void a_new_model_goes_where_the_rule_says() {
+    window_->open_files({kBunny, QStringLiteral(MESHQA_TEST_DATA_DIR "/cow.off")});
+    QTRY_COMPARE_WITH_TIMEOUT(doc().models().size(), std::size_t(2), kLongWaitMs);
+    // A third file from File > Open becomes the distorted side; the reference stays.
+    window_->open_files({QStringLiteral(MESHQA_TEST_DATA_DIR "/elephant.off")});
+    QTRY_COMPARE_WITH_TIMEOUT(doc().models().size(), std::size_t(3), kLongWaitMs);
+    QCOMPARE(doc().model(doc().slot(Role::Distorted).model)->name, QStringLiteral("elephant"));
+    QCOMPARE(doc().model(doc().slot(Role::Reference).model)->name, QStringLiteral("bunny2503"));
+    QVERIFY(log_contains("elephant is now the distorted side"));
+    // A file dropped on the reference pane replaces the reference.
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(QStringLiteral(MESHQA_TEST_DATA_DIR "/hand.off"))});
+    PaneWidget* ref = window_->compare().pane(CompareView::ReferencePane);
+    const QPoint at = window_->mapFromGlobal(ref->mapToGlobal(ref->rect().center()));
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window_.get(), &enter);
+    QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window_.get(), &drop);
+    QTRY_COMPARE_WITH_TIMEOUT(doc().models().size(), std::size_t(4), kLongWaitMs);
+    QCOMPARE(doc().model(doc().slot(Role::Reference).model)->name, QStringLiteral("hand"));
+    QCOMPARE(doc().model(doc().slot(Role::Distorted).model)->name, QStringLiteral("elephant"));
+  }
+
   void smooths_through_the_generated_dialog() {
     open_bunny();
     on_next_dialog([](ParamDialog& dialog) {

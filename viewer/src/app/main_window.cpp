@@ -368,7 +368,7 @@ void MainWindow::log(const QString& text, bool error) {
 
 // ---- documents and versions -------------------------------------------------
 
-void MainWindow::open_files(const QStringList& paths) {
+void MainWindow::open_files(const QStringList& paths, std::optional<Role> side) {
   if (paths.isEmpty()) return;
   struct Loaded {
     QString path;
@@ -378,7 +378,7 @@ void MainWindow::open_files(const QStringList& paths) {
   jobs_.start(
       paths.size() == 1 ? tr("Open %1").arg(QFileInfo(paths.front()).fileName())
                         : tr("Open %1 files").arg(paths.size()),
-      [this, paths](Progress& progress) {
+      [this, paths, side](Progress& progress) {
         auto loaded = std::make_shared<std::vector<Loaded>>();
         for (int i = 0; i < paths.size(); ++i) {
           progress.set_stage(QFileInfo(paths[i]).fileName().toStdString(), double(i) / paths.size(),
@@ -392,7 +392,7 @@ void MainWindow::open_files(const QStringList& paths) {
             loaded->push_back({paths[i], {}, QString::fromUtf8(e.what())});
           }
         }
-        return JobRunner::Continuation([this, loaded] {
+        return JobRunner::Continuation([this, loaded, side] {
           QStringList opened;
           for (Loaded& l : *loaded) {
             if (!l.error.isEmpty()) {
@@ -401,8 +401,15 @@ void MainWindow::open_files(const QStringList& paths) {
             }
             log(tr("Opened %1: %L2 vertices, %L3 faces").arg(l.path).arg(l.version.vertices).arg(l.version.faces));
             if (!l.version.load_changes.isEmpty()) log(tr("%1: %2").arg(l.path, l.version.load_changes));
-            add_loaded_model(model_name(l.path), l.path, std::move(l.version));
+            const bool first = document_.models().empty();
+            add_loaded_model(model_name(l.path), l.path, std::move(l.version), side);
             opened << QFileInfo(l.path).absoluteFilePath();
+            if (!first)
+              log(side == Role::Reference
+                      ? tr("%1 is now the reference.").arg(model_name(l.path))
+                      : tr("%1 is now the distorted side (drop a file on the reference pane to replace the "
+                           "reference; the Models dock chooses either side).")
+                            .arg(model_name(l.path)));
           }
           remember_recent(opened);
           Q_EMIT filesOpened(static_cast<int>(opened.size()));
@@ -418,13 +425,13 @@ Version MainWindow::loaded_version(const QString& path) {
   return version;
 }
 
-int MainWindow::add_loaded_model(const QString& name, const QString& path, Version version) {
+int MainWindow::add_loaded_model(const QString& name, const QString& path, Version version, std::optional<Role> side) {
   if (version.render && !std::isfinite(version.render->radius()))
     log(tr("%1: its coordinates are too large to draw in single precision, so the panes stay empty; "
            "filters and metrics work in double precision and are not affected")
             .arg(path),
         true);
-  return document_.add_model(name, path, std::move(version));
+  return document_.add_model(name, path, std::move(version), side);
 }
 
 int MainWindow::run_filter(const std::shared_ptr<const Filter>& filter,
@@ -833,11 +840,14 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   if (event->mimeData()->hasUrls()) event->acceptProposedAction();
 }
 
+// A file dropped on the reference pane replaces the reference; anywhere else it
+// becomes the distorted side.
 void MainWindow::dropEvent(QDropEvent* event) {
   QStringList files;
   for (const QUrl& url : event->mimeData()->urls())
     if (url.isLocalFile()) files << url.toLocalFile();
-  open_files(files);
+  const auto pane = compare_->pane_at(mapToGlobal(event->position().toPoint()));
+  open_files(files, pane == CompareView::ReferencePane ? std::optional<Role>(Role::Reference) : std::nullopt);
   event->acceptProposedAction();
 }
 

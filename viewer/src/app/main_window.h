@@ -46,8 +46,9 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(const PluginRegistry& registry, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Loads the files in order on a worker thread; each becomes a model.
-  void open_files(const QStringList& paths);
+  // Loads the files in order on a worker thread; each becomes a model. After the
+  // first, each new model becomes the distorted side, or the side asked for.
+  void open_files(const QStringList& paths, std::optional<Role> side = std::nullopt);
   // Runs a filter on the active model's current version as a foreground job.
   int run_filter(const std::shared_ptr<const Filter>& filter, const std::map<std::string, ParamValue>& values);
 
@@ -137,7 +138,8 @@ class MainWindow : public QMainWindow {
   // A mesh file as the first version of a model (worker thread), and that model
   // added to the document (GUI thread), for files and sessions alike.
   static Version loaded_version(const QString& path);
-  int add_loaded_model(const QString& name, const QString& path, Version version);
+  int add_loaded_model(const QString& name, const QString& path, Version version,
+                       std::optional<Role> side = std::nullopt);
 
   const PluginRegistry& registry_;
   Document document_;

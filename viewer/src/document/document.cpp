@@ -51,7 +51,7 @@ void Document::finish_change(const Snapshot& before) {
   if (after.reference != before.reference || after.distorted != before.distorted) Q_EMIT comparisonChanged();
 }
 
-int Document::add_model(const QString& name, const QString& path, Version first) {
+int Document::add_model(const QString& name, const QString& path, Version first, std::optional<Role> side) {
   const Snapshot before = snapshot();
   if (first.serial == 0) first.serial = next_serial();
   Model m;
@@ -64,8 +64,13 @@ int Document::add_model(const QString& name, const QString& path, Version first)
   if (models_.size() == 1) {
     reference_ = {id, 0};
     distorted_ = {id, -1};
-  } else if (models_.size() == 2 && reference_.model == distorted_.model) {
-    reference_ = {reference_.model, -1};
+  } else if (side == Role::Reference) {
+    reference_ = {id, -1};
+    if (distorted_.model == id) distorted_ = {models_.front().id, -1};
+  } else {
+    // One model compared with itself had its reference pinned to the file as
+    // loaded; with a second model the reference follows its current version.
+    if (reference_.model == distorted_.model) reference_ = {reference_.model, -1};
     distorted_ = {id, -1};
   }
   finish_change(before);

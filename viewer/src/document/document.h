@@ -12,6 +12,7 @@
 #include <QString>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,8 +69,8 @@ class Document : public QObject {
 
   // Adds a model with its first version and returns its id. The first model
   // becomes both sides of the comparison (reference pinned to its first version);
-  // the second one becomes the distorted side.
-  int add_model(const QString& name, const QString& path, Version first);
+  // every later one becomes the distorted side, or the side asked for.
+  int add_model(const QString& name, const QString& path, Version first, std::optional<Role> side = std::nullopt);
   void remove_model(int id);
   // Adds a version after the current one of the model and makes it current.
   void push_version(int model_id, Version version);

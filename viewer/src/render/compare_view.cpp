@@ -120,6 +120,14 @@ int CompareView::slot_of(Pane pane) const {
 
 PaneWidget* CompareView::pane(Pane pane) const { return slots_[slot_of(pane)]; }
 
+std::optional<CompareView::Pane> CompareView::pane_at(const QPoint& global) const {
+  for (Pane p : {ReferencePane, DistortedPane, MapPane}) {
+    const PaneWidget* w = pane(p);
+    if (w->isVisible() && w->rect().contains(w->mapFromGlobal(global))) return p;
+  }
+  return std::nullopt;
+}
+
 void CompareView::set_layout_mode(Layout layout) {
   layout_ = layout;
   for (int s = 0; s < 3; ++s) slots_[s]->setVisible(shown(s));

@@ -112,6 +112,8 @@ class CompareView : public QWidget {
   // Pane by its role (whatever the flip), and the widget showing it.
   PaneWidget* pane(Pane pane) const;
   MeshView* view(Pane pane) const { return this->pane(pane)->view(); }
+  // The shown pane under a point of the screen, if any.
+  std::optional<Pane> pane_at(const QPoint& global) const;
 
   QJsonObject state() const;
   void restore_state(const QJsonObject& state);
