@@ -18,6 +18,7 @@ set(viewer_qt_sources
   src/app/job_runner.cpp
   src/app/main_window.cpp
   src/document/document.cpp
+  src/document/history_export.cpp
   src/document/result_cache.cpp
   src/document/save_file.cpp
   src/document/scalar_field.cpp

@@ -25,3 +25,9 @@ meshqa_viewer_test(test_viewer_units test_viewer_units.cpp test_main.h)
 meshqa_viewer_test(test_viewer_gui test_viewer_gui.cpp test_main.h)
 add_dependencies(test_viewer_gui meshqa-viewer meshqa
   meshqa_plugin_laplacian meshqa_plugin_3drwpsnr meshqa_plugin_geometric meshqa_plugin_subdivision)
+# The exported Python script runs against the module of this build, when there is one.
+if(TARGET meshqa_python)
+  add_dependencies(test_viewer_gui meshqa_python)
+  target_compile_definitions(test_viewer_gui PRIVATE
+    MESHQA_PYTHON_EXE="${Python3_EXECUTABLE}" MESHQA_PYTHON_PATH="${PROJECT_BINARY_DIR}/python")
+endif()

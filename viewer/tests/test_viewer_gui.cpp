@@ -96,6 +96,24 @@ MapPixels map_pixels(const QImage& image, const ColormapTable& table) {
   return out;
 }
 
+// metric id → headline, from a CSV with the columns id_column and value_column
+// (rows where keep(row) holds).
+std::map<std::string, double> csv_values(const QByteArray& csv, const QString& id_column, const QString& value_column,
+                                         const std::function<bool(const QStringList&, const QStringList&)>& keep) {
+  std::map<std::string, double> out;
+  QList<QByteArray> lines = csv.trimmed().split('\n');
+  if (lines.isEmpty()) return out;
+  const QStringList header = QString::fromUtf8(lines.takeFirst()).trimmed().split(QLatin1Char(','));
+  for (const QByteArray& line : lines) {
+    const QStringList f = QString::fromUtf8(line).trimmed().split(QLatin1Char(','));
+    if (f.size() < header.size() || !keep(header, f)) continue;
+    bool ok = false;
+    const double v = f[header.indexOf(value_column)].toDouble(&ok);
+    if (ok) out[f[header.indexOf(id_column)].toStdString()] = v;
+  }
+  return out;
+}
+
 }  // namespace
 
 class ViewerGui : public QObject {
@@ -509,6 +527,48 @@ class ViewerGui : public QObject {
         resolve_parameters(laplacian->parameters(), big.get(), std::map<std::string, ParamValue>{{"factor", 0.7}}),
         progress);
     QVERIFY(vertex_positions(*expected) == last_preview);  // the preview shows the slider's last value
+  }
+
+  void exported_script_and_spec_reproduce_the_panel() {
+#ifndef MESHQA_PYTHON_PATH
+    QSKIP("the Python module is not built");
+#else
+    open_and_smooth();
+    wait_metrics();
+    window_->metrics().run_metric_with("hausdorff", {{"samples", std::int64_t(5000)}});
+    wait_metrics();
+    const std::map<std::string, double> shown = headlines();
+    QVERIFY(shown.size() >= 10);
+
+    const QString script = dir_.filePath("comparison.py");
+    QString error;
+    QVERIFY2(window_->export_comparison(script, false, &error), qPrintable(error));
+    QProcess python;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("PYTHONPATH", MESHQA_PYTHON_PATH);
+    python.setProcessEnvironment(env);
+    python.start(QStringLiteral(MESHQA_PYTHON_EXE), {script});
+    QVERIFY(python.waitForFinished(kLongWaitMs));
+    QVERIFY2(python.exitCode() == 0, python.readAllStandardError().constData());
+    const auto from_script =
+        csv_values(python.readAllStandardOutput(), "metric", "value",
+                   [](const QStringList& h, const QStringList& f) { return f[h.indexOf("status")] == "done"; });
+    QVERIFY(from_script == shown);  // every metric, bit for bit
+
+    const QString spec = dir_.filePath("comparison.json");
+    QVERIFY2(window_->export_comparison(spec, true, &error), qPrintable(error));
+    QProcess sweep;
+    sweep.start(QStringLiteral(MESHQA_CLI_EXE), {"sweep", spec, "-o", dir_.filePath("sweep"), "--quiet"});
+    QVERIFY(sweep.waitForFinished(kLongWaitMs));
+    QVERIFY2(sweep.exitCode() == 0, sweep.readAllStandardError().constData());
+    QFile results(dir_.filePath("sweep/results.csv"));
+    QVERIFY(results.open(QIODevice::ReadOnly));
+    const auto from_sweep =
+        csv_values(results.readAll(), "metric_id", "value", [](const QStringList& h, const QStringList& f) {
+          return f[h.indexOf("headline")] == "true" || f[h.indexOf("headline")] == "1";
+        });
+    QVERIFY(from_sweep == shown);
+#endif
   }
 
   void save_with_map_writes_a_ply_property() {

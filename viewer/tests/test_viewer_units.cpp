@@ -5,6 +5,9 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
@@ -13,6 +16,7 @@
 #include "app/app_options.h"
 #include "app/job_runner.h"
 #include "document/document.h"
+#include "document/history_export.h"
 #include "document/session.h"
 #include "meshqa/colormap.h"
 #include "meshqa/error.h"
@@ -204,6 +208,36 @@ class ViewerUnits : public QObject {
     const auto front = render_data_from_arrays({0, 0, 0, 1, 0, 0, 1, 1, 0}, {0, 1, 2});
     QCOMPARE(corresponding_vertex(*squares, 5, *squares), 5u);
     QCOMPARE(corresponding_vertex(*squares, 6, *front), 2u);  // (1, 1, 0.5) → (1, 1, 0)
+  }
+
+  void history_exports_as_script_and_spec() {
+    QCOMPARE(python_literal(0.3), std::string("0.3"));
+    QCOMPARE(python_literal(2.0), std::string("2.0"));  // a float, not an int
+    QCOMPARE(python_literal(0.1 + 0.2), std::string("0.30000000000000004"));
+    QCOMPARE(python_literal(std::int64_t(10)), std::string("10"));
+    QCOMPARE(python_literal(true), std::string("True"));
+    QCOMPARE(python_literal(std::string("a\"b")), std::string("\"a\\\"b\""));
+    SideHistory ref{"/data/bunny.off", "bunny · v0 loaded", {}};
+    SideHistory dist = ref;
+    dist.steps.push_back({"laplacian", {{"factor", 0.3}, {"preserve-boundaries", false}}});
+    const QString script = python_script(ref, dist, {{"hausdorff", {{"samples", std::int64_t(5000)}}}});
+    QVERIFY2(script.contains("distorted = meshqa.filter(\"laplacian\", distorted, factor=0.3, "
+                             "**{\"preserve-boundaries\": False})"),
+             qPrintable(script));
+    QVERIFY(script.contains("meshqa.metric(\"hausdorff\", reference, distorted, samples=5000)"));
+    QString why;
+    const auto spec =
+        sweep_spec(ref, dist, {"msdm2", "hausdorff"}, {{"hausdorff", {{"samples", std::int64_t(5000)}}}}, &why);
+    QVERIFY2(spec, qPrintable(why));
+    const QJsonObject json = QJsonDocument::fromJson(spec->toUtf8()).object();
+    QCOMPARE(json.value("distortions").toArray()[0].toObject().value("grid").toObject().value("factor").toDouble(),
+             0.3);
+    QCOMPARE(json.value("metrics").toArray()[0].toString(), QStringLiteral("msdm2"));
+    QCOMPARE(json.value("metrics").toArray()[1].toObject().value("params").toObject().value("samples").toInt(), 5000);
+    // Two filter steps are not one distortion: no spec, and the reason.
+    dist.steps.push_back(dist.steps.front());
+    QVERIFY(!sweep_spec(ref, dist, {"msdm2"}, {}, &why));
+    QVERIFY2(why.contains("2 filter steps"), qPrintable(why));
   }
 
   void proxy_is_near_its_budget() {

@@ -24,6 +24,7 @@
 #include <QStatusBar>
 #include <cmath>
 
+#include "document/history_export.h"
 #include "document/save_file.h"
 #include "document/session.h"
 #include "meshqa/error.h"
@@ -194,6 +195,11 @@ void MainWindow::build_file_menu() {
   file->addSeparator();
   file->addAction(tr("Open s&ession…"), this, [this] { session_dialog(false); });
   file->addAction(tr("Save sess&ion…"), this, [this] { session_dialog(true); });
+  file->addSeparator();
+  actions_["export-script"] =
+      file->addAction(tr("Export comparison as &Python script…"), this, [this] { export_dialog(false); });
+  actions_["export-spec"] =
+      file->addAction(tr("Export comparison as s&weep spec…"), this, [this] { export_dialog(true); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
@@ -1060,6 +1066,50 @@ void MainWindow::replay_session(const QJsonObject& session) {
       log(tr("Session restored: %1 models").arg(ids.size()));
     });
   });
+}
+
+bool MainWindow::export_comparison(const QString& file, bool as_spec, QString* error) {
+  const auto reference = side_history(document_, Role::Reference);
+  const auto distorted = side_history(document_, Role::Distorted);
+  if (!reference || !distorted) {
+    if (error) *error = tr("both sides must be files, or made from files by filters");
+    return false;
+  }
+  MetricOverrides overrides;
+  std::vector<std::string> ids;
+  for (const auto& m : registry_.metrics()) {
+    ids.push_back(m->info().id);
+    if (!metrics_->overrides(m->info().id).empty()) overrides[m->info().id] = metrics_->overrides(m->info().id);
+  }
+  QString text;
+  if (as_spec) {
+    QString why;
+    const auto spec = sweep_spec(*reference, *distorted, ids, overrides, &why);
+    if (!spec) {
+      if (error) *error = tr("this comparison does not fit a sweep spec: %1; export it as a Python script").arg(why);
+      return false;
+    }
+    text = *spec;
+  } else {
+    text = python_script(*reference, *distorted, overrides);
+  }
+  if (!save_file(file, text.toUtf8(), error)) return false;
+  log(tr("Comparison exported to %1%2")
+          .arg(file, preview_.version.mesh ? tr(" (without the preview, which is not applied)") : QString()));
+  return true;
+}
+
+void MainWindow::export_dialog(bool as_spec) {
+  const QString file = as_spec
+                           ? QFileDialog::getSaveFileName(this, tr("Export as sweep spec"),
+                                                          QStringLiteral("comparison.json"), tr("Sweep specs (*.json)"))
+                           : QFileDialog::getSaveFileName(this, tr("Export as Python script"),
+                                                          QStringLiteral("comparison.py"), tr("Python scripts (*.py)"));
+  if (file.isEmpty()) return;
+  if (QString error; !export_comparison(file, as_spec, &error)) {
+    log(tr("Cannot export %1: %2").arg(file, error), true);
+    QMessageBox::warning(this, tr("Export"), error);
+  }
 }
 
 void MainWindow::session_dialog(bool save) {

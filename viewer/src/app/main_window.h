@@ -72,6 +72,8 @@ class MainWindow : public QMainWindow {
   // Saves a version; with_map adds the selected metric's map on that mesh (PLY).
   bool save_version(int model_id, int version, const QString& file, bool with_map, QString* error);
   bool save_session(const QString& file, QString* error);
+  // The comparison as a Python script or a sweep spec that reproduces its numbers.
+  bool export_comparison(const QString& file, bool as_spec, QString* error);
   bool load_session(const QString& file, QString* error);
   void show_map(const QString& metric_id, const QString& map_name);
   void set_colour_all_panes(bool on);
@@ -127,6 +129,7 @@ class MainWindow : public QMainWindow {
   void save_version_dialog(int model_id, int version, bool with_map);
   void screenshot_dialog();
   void session_dialog(bool save);
+  void export_dialog(bool as_spec);
   void fixed_range_dialog();
   void clamp_percent_dialog();
   void remember_recent(const QStringList& paths);
