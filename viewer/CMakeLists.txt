@@ -31,10 +31,12 @@ set(viewer_qt_sources
   src/panels/smoothing_panel.cpp
   src/render/camera.cpp
   src/render/compare_view.cpp
+  src/render/gl_support.cpp
   src/render/legend.cpp
   src/render/lod_proxy.cpp
   src/render/mesh_shaders.cpp
   src/render/mesh_view.cpp
+  src/render/mesh_view_export.cpp
   src/render/picking.cpp
   src/render/render_data.cpp
 )

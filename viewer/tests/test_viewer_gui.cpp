@@ -774,6 +774,36 @@ class ViewerGui : public QObject {
              qPrintable(QStringLiteral("%1 vs %2 px").arg(pixels_tall(map)).arg(pixels_tall(dist))));
   }
 
+  void panes_export_without_buttons_at_a_scale_and_the_colour_bar_alone() {
+    open_and_smooth();
+    wait_metrics();
+    window_->action("layout-compare")->trigger();
+    QString error;
+    const QString bar = dir_.filePath("bar.pdf");
+    window_->metrics().select("hausdorff", "distance_to_reference");
+    QTest::qWait(100);
+    const QString file = dir_.filePath("panes.png");
+    QVERIFY2(window_->save_pane_image(file, 2, &error), qPrintable(error));
+    const QImage image(file);
+    int width = 0;
+    for (CompareView::Pane p : {CompareView::ReferencePane, CompareView::DistortedPane, CompareView::MapPane})
+      width += window_->compare().view(p)->width();
+    QCOMPARE(image.width(), 2 * width);  // the views only: no title bar, no button
+    QCOMPARE(image.height(), 2 * window_->compare().view(CompareView::MapPane)->height());
+    QVERIFY(!looks_blank(image));
+    QVERIFY2(window_->save_colour_bar(bar, &error), qPrintable(error));
+    QFile pdf(bar);
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    QVERIFY(pdf.read(5) == "%PDF-");
+    // Without a map there is no colour bar to write, and the file is not touched.
+    window_->metrics().select("rms");
+    QTest::qWait(50);
+    if (!window_->compare().view(CompareView::MapPane)->field()) {
+      QVERIFY(!window_->save_colour_bar(dir_.filePath("none.pdf"), &error));
+      QVERIFY(!QFile::exists(dir_.filePath("none.pdf")));
+    }
+  }
+
   void linked_cameras_follow_and_unlink() {
     open_and_smooth();
     CompareView& compare = window_->compare();

@@ -59,6 +59,8 @@ QString usage_text() {
       "Headless (run under a display, e.g. xvfb-run -a -s \"-screen 0 1280x1024x24\"):\n"
       "  --screenshot FILE.png          render, write the picture and exit\n"
       "  --window                       picture of the whole window, panels included\n"
+      "  --scale N                      the panes alone, without title bars, at N times their size\n"
+      "  --colour-bar FILE              also write the map's colour bar (.pdf, or .png at 3x)\n"
       "  --size WxH                     size of the picture (or the benchmark window)\n"
       "  --timeout SECONDS              give up waiting for loads and metrics (default 600)\n"
       "  --benchmark-fps MESH           measure frame rates on MESH and exit\n"
@@ -149,6 +151,8 @@ const std::vector<OptionSpec>& option_table() {
              return mode == RangeMode::Fixed ? std::nullopt : mode;
            },
            "automatic or shared")},
+      {"--scale", true, int_option("--scale", 1, 8, &AppOptions::scale, "a whole number from 1 to 8")},
+      {"--colour-bar", true, text_option(&AppOptions::colour_bar)},
       {"--pick", true, int_option("--pick", 0, 2147483647, &AppOptions::pick, "a vertex index")},
       {"--preview", true,
        [](AppOptions& o, const QString& v) -> std::optional<QString> {

@@ -35,6 +35,8 @@ struct AppOptions {
   int pick = -1;           // >= 0: this vertex picked on the distorted pane
 
   QString screenshot;  // write this PNG and exit
+  int scale = 0;       // > 0: the panes alone, without title bars, at this many times their size
+  QString colour_bar;  // also write the map's colour bar (PDF or PNG)
   bool whole_window = false;
   QSize size;  // of the picture or benchmark window
   int timeout_s = 600;

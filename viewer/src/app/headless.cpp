@@ -196,7 +196,9 @@ int run_screenshot(const PluginRegistry& registry, const AppOptions& o) {
   if (const int code = open_content(window, o)) return code;
   // A few frames for the layout to settle and every view to draw.
   wait_until([] { return false; }, 300);
-  const QImage image = o.whole_window ? grab_with_views(&window) : window.compare().grab_layout();
+  const QImage image = o.whole_window ? grab_with_views(&window)
+                       : o.scale > 0  ? window.compare().render_panes(o.scale)
+                                      : window.compare().grab_layout();
   if (image.isNull() || looks_blank(image)) {
     say(QStringLiteral("rendering produced an empty picture; %1 not written").arg(o.screenshot));
     return 4;
@@ -206,6 +208,13 @@ int run_screenshot(const PluginRegistry& registry, const AppOptions& o) {
     return 1;
   }
   std::printf("%s: %dx%d\n", o.screenshot.toLocal8Bit().constData(), image.width(), image.height());
+  if (!o.colour_bar.isEmpty()) {
+    if (QString error; !window.save_colour_bar(o.colour_bar, &error)) {
+      say(QStringLiteral("cannot write %1: %2").arg(o.colour_bar, error));
+      return 1;
+    }
+    std::printf("%s: the colour bar\n", o.colour_bar.toLocal8Bit().constData());
+  }
   return 0;
 }
 

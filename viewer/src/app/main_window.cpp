@@ -192,6 +192,10 @@ void MainWindow::build_file_menu() {
   actions_["save-map"] = file->addAction(tr("Save with the selected &map (PLY)…"), this, [this] { save_dialog(true); });
   actions_["screenshot"] = file->addAction(tr("Save screens&hot…"), QKeySequence(QStringLiteral("Ctrl+P")), this,
                                            &MainWindow::screenshot_dialog);
+  actions_["export-panes"] =
+      file->addAction(tr("Export the panes as an &image…"), this, &MainWindow::pane_image_dialog);
+  actions_["export-colour-bar"] =
+      file->addAction(tr("Export the map's &colour bar…"), this, &MainWindow::colour_bar_dialog);
   file->addSeparator();
   file->addAction(tr("Open s&ession…"), this, [this] { session_dialog(false); });
   file->addAction(tr("Save sess&ion…"), this, [this] { session_dialog(true); });
@@ -940,6 +944,51 @@ void MainWindow::screenshot_dialog() {
     log(tr("Screenshot written to %1").arg(file));
   else
     log(tr("Cannot write %1: %2").arg(file, error), true);
+}
+
+bool MainWindow::save_pane_image(const QString& file, qreal scale, QString* error) {
+  const QImage image = compare_->render_panes(scale);
+  if (image.isNull()) {
+    if (error) *error = tr("the panes could not be rendered");
+    return false;
+  }
+  return save_png(image, file, error);
+}
+
+bool MainWindow::save_colour_bar(const QString& file, QString* error) {
+  const MeshView* map = compare_->view(CompareView::MapPane);
+  if (!map->field()) {
+    if (error) *error = tr("the map pane shows no map");
+    return false;
+  }
+  const ViewStyle& style = compare_->style();
+  if (file.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive))
+    return save_file(file, legend_pdf(*map->field(), map->scale(), style.colormap, style.reversed), error);
+  return save_png(legend_image(*map->field(), map->scale(), style.colormap, style.reversed, 3.0), file, error);
+}
+
+void MainWindow::pane_image_dialog() {
+  bool ok = false;
+  const int scale = QInputDialog::getInt(
+      this, tr("Export the panes"), tr("Size, in times the panes' size on screen (no title bars):"), 3, 1, 8, 1, &ok);
+  if (!ok) return;
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Export the panes"), QStringLiteral("panes.png"), tr("PNG (*.png)"));
+  if (file.isEmpty()) return;
+  if (QString error; !save_pane_image(file, scale, &error))
+    log(tr("Cannot write %1: %2").arg(file, error), true);
+  else
+    log(tr("Panes written to %1 at %2×").arg(file).arg(scale));
+}
+
+void MainWindow::colour_bar_dialog() {
+  const QString file = QFileDialog::getSaveFileName(this, tr("Export the colour bar"), QStringLiteral("colour-bar.pdf"),
+                                                    tr("PDF (*.pdf);;PNG at 3× (*.png)"));
+  if (file.isEmpty()) return;
+  if (QString error; !save_colour_bar(file, &error))
+    log(tr("Cannot write %1: %2").arg(file, error), true);
+  else
+    log(tr("Colour bar written to %1").arg(file));
 }
 
 void MainWindow::fixed_range_dialog() {

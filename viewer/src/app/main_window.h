@@ -69,6 +69,10 @@ class MainWindow : public QMainWindow {
   bool preview_pending() const { return preview_job_ != 0; }
 
   bool save_screenshot(const QString& file, QString* error);
+  // The panes without their title bars at `scale` times their size (PNG), and the
+  // map pane's colour bar alone (PDF, or PNG at 3×).
+  bool save_pane_image(const QString& file, qreal scale, QString* error);
+  bool save_colour_bar(const QString& file, QString* error);
   // Saves a version; with_map adds the selected metric's map on that mesh (PLY).
   bool save_version(int model_id, int version, const QString& file, bool with_map, QString* error);
   bool save_session(const QString& file, QString* error);
@@ -128,6 +132,8 @@ class MainWindow : public QMainWindow {
   void save_dialog(bool with_map);
   void save_version_dialog(int model_id, int version, bool with_map);
   void screenshot_dialog();
+  void pane_image_dialog();
+  void colour_bar_dialog();
   void session_dialog(bool save);
   void export_dialog(bool as_spec);
   void fixed_range_dialog();

@@ -303,6 +303,27 @@ QImage grab_with_views(QWidget* root) {
 
 QImage CompareView::grab_layout() { return grab_with_views(this); }
 
+QImage CompareView::render_panes(qreal scale) {
+  std::vector<QImage> images;
+  int width = 0, height = 0;
+  for (int s = 0; s < 3; ++s) {
+    if (!shown(s)) continue;
+    images.push_back(slots_[s]->view()->render_image(scale));
+    if (images.back().isNull()) return {};
+    width += images.back().width();
+    height = std::max(height, images.back().height());
+  }
+  QImage out(width, height, QImage::Format_RGB32);
+  out.fill(Qt::white);
+  QPainter painter(&out);
+  int x = 0;
+  for (const QImage& image : images) {
+    painter.drawImage(x, 0, image);
+    x += image.width();
+  }
+  return out;
+}
+
 QJsonObject CompareView::state() const {
   QJsonArray linked;
   for (PaneWidget* p : slots_) linked.append(p->linked());

@@ -109,6 +109,9 @@ class CompareView : public QWidget {
 
   // The visible panes as one picture, title bars included.
   QImage grab_layout();
+  // The visible panes side by side without their title bars, at `scale` times their
+  // size (null when a pane cannot be drawn).
+  QImage render_panes(qreal scale);
   // Pane by its role (whatever the flip), and the widget showing it.
   PaneWidget* pane(Pane pane) const;
   MeshView* view(Pane pane) const { return this->pane(pane)->view(); }

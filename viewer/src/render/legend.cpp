@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/legend.h"
 
+#include <QBuffer>
 #include <QFontMetrics>
 #include <QLinearGradient>
+#include <QPageSize>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPdfWriter>
 #include <QStringList>
 #include <algorithm>
 #include <cmath>
@@ -60,6 +63,40 @@ QString legend_text(const ScalarField& field, const ShownScale& scale) {
   if (const QString outside = outside_text(scale.outside); !outside.isEmpty())
     lines << QStringLiteral("Outside the shown range (drawn in the end colours): %1").arg(outside);
   return lines.join(QLatin1Char('\n'));
+}
+
+namespace {
+
+constexpr int kExportWidth = 150, kExportHeight = 320;  // points, or pixels at scale 1
+
+}  // namespace
+
+QByteArray legend_pdf(const ScalarField& field, const ShownScale& scale, ColormapId colormap, bool reversed) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  {
+    QPdfWriter pdf(&buffer);
+    pdf.setResolution(72);  // one unit is one point
+    pdf.setPageSize(QPageSize(QSizeF(kExportWidth, kExportHeight), QPageSize::Point));
+    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+    pdf.setCreator(QStringLiteral("meshqa-viewer"));
+    pdf.setTitle(QStringLiteral("%1 · %2").arg(field.metric, field.name));
+    QPainter painter(&pdf);
+    draw_legend(painter, QRect(0, 0, kExportWidth, kExportHeight), field, scale, colormap, reversed);
+  }
+  return bytes;
+}
+
+QImage legend_image(const ScalarField& field, const ShownScale& scale, ColormapId colormap, bool reversed,
+                    qreal pixel_scale) {
+  QImage image(static_cast<int>(std::lround(kExportWidth * pixel_scale)),
+               static_cast<int>(std::lround(kExportHeight * pixel_scale)), QImage::Format_ARGB32);
+  image.setDevicePixelRatio(pixel_scale);
+  image.fill(Qt::transparent);
+  QPainter painter(&image);
+  draw_legend(painter, QRect(0, 0, kExportWidth, kExportHeight), field, scale, colormap, reversed);
+  return image;
 }
 
 QRect legend_rect(const QSize& pane) {

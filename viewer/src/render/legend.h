@@ -3,6 +3,8 @@
 // range, and the histogram of the values.
 #pragma once
 
+#include <QByteArray>
+#include <QImage>
 #include <QRect>
 #include <QString>
 #include <memory>
@@ -37,6 +39,12 @@ QRect legend_rect(const QSize& pane);
 // wider than high gets a horizontal bar.
 void draw_legend(QPainter& painter, const QRect& area, const ScalarField& field, const ShownScale& scale,
                  ColormapId colormap, bool reversed);
+
+// The legend alone, for a figure: a PDF (vector: text and bar stay sharp at any
+// size) or a picture at `scale` times its on-screen size.
+QByteArray legend_pdf(const ScalarField& field, const ShownScale& scale, ColormapId colormap, bool reversed);
+QImage legend_image(const ScalarField& field, const ShownScale& scale, ColormapId colormap, bool reversed,
+                    qreal pixel_scale);
 
 // Short text for a value in a legend or table: 4 significant digits.
 QString short_number(double value);

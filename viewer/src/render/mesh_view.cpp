@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/mesh_view.h"
 
-#include <QGuiApplication>
 #include <QHelpEvent>
 #include <QMouseEvent>
-#include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QOpenGLShaderProgram>
@@ -79,41 +77,6 @@ MeshView::~MeshView() {
 void MeshView::set_samples(int samples) { g_samples = samples; }
 
 int MeshView::samples() { return g_samples >= 0 ? g_samples : QSurfaceFormat::defaultFormat().samples(); }
-
-bool MeshView::is_software_renderer(const QString& renderer) {
-  for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
-    if (renderer.contains(QLatin1String(name), Qt::CaseInsensitive)) return true;
-  return false;
-}
-
-QString MeshView::gl_problem(QString* renderer) {
-  const QString platform = QGuiApplication::platformName();
-  if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
-    return QStringLiteral(
-               "the Qt platform '%1' has no OpenGL; run under an X display, e.g. "
-               "xvfb-run -a -s \"-screen 0 1280x1024x24\" meshqa-viewer ...")
-        .arg(platform);
-  QOpenGLContext context;
-  context.setFormat(QSurfaceFormat::defaultFormat());
-  if (!context.create()) return QStringLiteral("no OpenGL context can be created on platform '%1'").arg(platform);
-  QOffscreenSurface surface;
-  surface.setFormat(context.format());
-  surface.create();
-  if (!surface.isValid() || !context.makeCurrent(&surface))
-    return QStringLiteral("the OpenGL context cannot be made current on platform '%1'").arg(platform);
-  const QSurfaceFormat f = context.format();
-  if (renderer) {
-    const auto* name = context.functions()->glGetString(GL_RENDERER);
-    *renderer = name ? QString::fromLatin1(reinterpret_cast<const char*>(name)) : QString();
-  }
-  context.doneCurrent();
-  const bool core_33 = f.majorVersion() > 3 || (f.majorVersion() == 3 && f.minorVersion() >= 3);
-  if (!core_33 || f.profile() != QSurfaceFormat::CoreProfile)
-    return QStringLiteral("OpenGL 3.3 core profile is needed, the system offers %1.%2")
-        .arg(f.majorVersion())
-        .arg(f.minorVersion());
-  return QString();
-}
 
 // Setters repaint only on a change: a linked layout re-sends every pane's content
 // when one of them changes, and a frame of a large mesh costs tens of milliseconds.
@@ -383,10 +346,9 @@ void MeshView::upload_scalars() {
 
 // The vertical gradient as scissored clears, one per band of a few pixels: a clear
 // is a memory fill, several times cheaper for llvmpipe than shading every pixel.
-void MeshView::draw_background() {
+void MeshView::draw_background(const QSize& pixels) {
   const QColor top(237, 240, 245), bottom(153, 163, 181);
-  const int w = static_cast<int>(width() * devicePixelRatioF());
-  const int h = static_cast<int>(height() * devicePixelRatioF());
+  const int w = pixels.width(), h = pixels.height();
   constexpr int kBands = 48;
   glEnable(GL_SCISSOR_TEST);
   for (int b = 0; b < kBands; ++b) {
@@ -443,7 +405,14 @@ void MeshView::draw_mesh(const GpuMesh& gpu) {
 
 void MeshView::paintGL() {
   const qreal ratio = devicePixelRatioF();
-  glViewport(0, 0, static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
+  render_frame(this, QSize(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio)));
+  ++frames_drawn_;
+}
+
+// One frame into the bound framebuffer of that many pixels; the overlay is painted
+// on `overlay` in widget coordinates (its device pixel ratio scales it).
+void MeshView::render_frame(QPaintDevice* overlay, const QSize& pixels) {
+  glViewport(0, 0, pixels.width(), pixels.height());
   // The legend's QPainter leaves its own state behind.
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
@@ -456,12 +425,11 @@ void MeshView::paintGL() {
     if (geometry_dirty_) upload_geometry();
     if (scalars_dirty_) upload_scalars();
     if (!lut_valid_ || lut_loaded_ != style_.colormap) upload_lut();
-    draw_background();
+    draw_background(pixels);
     const GpuMesh* gpu = level_to_draw();
     if (gpu->vao) draw_mesh(*gpu);
   }
-  draw_overlay();
-  ++frames_drawn_;
+  draw_overlay(overlay);
 }
 
 void MeshView::upload_lut() {
@@ -495,8 +463,8 @@ const MeshView::GpuMesh* MeshView::level_to_draw() {
   return gpu;
 }
 
-void MeshView::draw_overlay() {
-  QPainter painter(this);
+void MeshView::draw_overlay(QPaintDevice* device) {
+  QPainter painter(device);
   painter.setRenderHint(QPainter::TextAntialiasing);
   QFont font = painter.font();
   font.setPointSizeF(9.5);

@@ -106,6 +106,9 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   QMatrix4x4 mvp() const;
   // What a click at this widget position picks on the full mesh.
   std::optional<PickHit> pick_at(const QPointF& pos) const;
+  // The pane as a picture at `scale` times its size, at full resolution and
+  // without its title bar (null when OpenGL is not ready). In mesh_view_export.cpp.
+  QImage render_image(qreal scale);
   // Marks a vertex (-1: none) with a ring and its index.
   void set_marked_vertex(int vertex);
   int marked_vertex() const { return marked_vertex_; }
@@ -154,9 +157,10 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void release_mesh(GpuMesh& gpu);
   void release_uploaded(Uploaded& uploaded);
   void release_gl();
-  void draw_background();
+  void draw_background(const QSize& pixels);
   void draw_mesh(const GpuMesh& gpu);
-  void draw_overlay();
+  void draw_overlay(QPaintDevice* device);
+  void render_frame(QPaintDevice* overlay, const QSize& pixels);
   void edited(bool interacting);
   void settle();
 
