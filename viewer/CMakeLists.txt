@@ -17,6 +17,7 @@ set(viewer_qt_sources
   src/app/headless.cpp
   src/app/job_runner.cpp
   src/app/main_window.cpp
+  src/app/view_menus.cpp
   src/document/document.cpp
   src/document/history_export.cpp
   src/document/result_cache.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/main_window.h"
 
+#include "app/view_menus.h"
+
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QDateTime>
@@ -114,7 +116,7 @@ MainWindow::~MainWindow() {
 
 QAction* MainWindow::filter_action(const QString& id) const { return find_action(filter_actions_, id); }
 QAction* MainWindow::metric_action(const QString& id) const { return find_action(metric_actions_, id); }
-QAction* MainWindow::action(const QString& name) const { return find_action(actions_, name); }
+QAction* MainWindow::action(const QString& name) const { return actions_.find(name); }
 
 void MainWindow::build_docks() {
   auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
@@ -161,12 +163,12 @@ void MainWindow::build_status_bar() {
 void MainWindow::build_menus() {
   build_file_menu();
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  connect(add_action(edit, "undo", tr("&Undo"), QKeySequence(QStringLiteral("Ctrl+Z"))), &QAction::triggered, this,
+  connect(actions_.add(edit, "undo", tr("&Undo"), QKeySequence(QStringLiteral("Ctrl+Z"))), &QAction::triggered, this,
           &MainWindow::undo);
-  connect(add_action(edit, "redo", tr("&Redo"), QKeySequence(QStringLiteral("Ctrl+Shift+Z"))), &QAction::triggered,
+  connect(actions_.add(edit, "redo", tr("&Redo"), QKeySequence(QStringLiteral("Ctrl+Shift+Z"))), &QAction::triggered,
           this, &MainWindow::redo);
   edit->addSeparator();
-  connect(add_action(edit, "cancel", tr("&Cancel running job"), QKeySequence(Qt::Key_Escape)), &QAction::triggered,
+  connect(actions_.add(edit, "cancel", tr("&Cancel running job"), QKeySequence(Qt::Key_Escape)), &QAction::triggered,
           this, &MainWindow::cancel_jobs);
   build_view_menu();
   build_plugin_menus();
@@ -208,104 +210,13 @@ void MainWindow::build_file_menu() {
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
 
-QAction* MainWindow::add_action(QMenu* menu, const QString& name, const QString& text, const QKeySequence& keys,
-                                bool checkable, QActionGroup* group, bool checked) {
-  QAction* a = menu->addAction(text);
-  a->setObjectName(name);
-  if (!keys.isEmpty()) a->setShortcut(keys);
-  a->setCheckable(checkable || group);
-  a->setChecked(checked);
-  if (group) group->addAction(a);
-  actions_[name] = a;
-  return a;
-}
-
 void MainWindow::build_view_menu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  build_layout_menu(view->addMenu(tr("&Layout")));
-  build_style_menus(view);
-  view->addSeparator();
-  build_camera_actions(view);
+  view_menus_ = new ViewMenus(view, *compare_, actions_, this);
+  connect(view_menus_, &ViewMenus::colourAllToggled, this, &MainWindow::set_colour_all_panes);
+  connect(compare_, &CompareView::layoutChanged, this, &MainWindow::update_panes);
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
-}
-
-void MainWindow::build_layout_menu(QMenu* menu) {
-  layout_group_ = new QActionGroup(this);
-  const std::pair<Layout, QString> layouts[] = {{Layout::Single, tr("&Single pane")},
-                                                {Layout::Pair, tr("&Reference | distorted")},
-                                                {Layout::Compare, tr("Reference | distorted | &map")}};
-  int key = 1;
-  for (const auto& [mode, text] : layouts) {
-    QAction* a =
-        add_action(menu, QStringLiteral("layout-%1").arg(layout_key(mode)), text,
-                   QKeySequence(QStringLiteral("Ctrl+%1").arg(key++)), true, layout_group_, mode == Layout::Compare);
-    connect(a, &QAction::triggered, this, [this, m = mode] { compare_->set_layout_mode(m); });
-  }
-  connect(compare_, &CompareView::layoutChanged, this, [this](Layout l) {
-    if (QAction* a = action(QStringLiteral("layout-%1").arg(layout_key(l)))) a->setChecked(true);
-    update_panes();
-  });
-}
-
-void MainWindow::build_style_menus(QMenu* view) {
-  QMenu* shading = view->addMenu(tr("S&hading"));
-  shading_group_ = new QActionGroup(this);
-  const std::pair<Shading, QString> modes[] = {{Shading::Flat, tr("&Flat")},
-                                               {Shading::Smooth, tr("&Smooth")},
-                                               {Shading::Wireframe, tr("&Wireframe over shaded")}};
-  for (const auto& [mode, text] : modes)
-    connect(add_action(shading, QStringLiteral("shading-%1").arg(shading_key(mode)), text,
-                       QKeySequence(QString::number(static_cast<int>(mode) + 1)), true, shading_group_,
-                       mode == Shading::Smooth),
-            &QAction::triggered, this, &MainWindow::apply_style_from_menu);
-  connect(add_action(view, "lighting", tr("&Lighting"), QKeySequence(), true, nullptr, true), &QAction::toggled, this,
-          &MainWindow::apply_style_from_menu);
-
-  QMenu* colours = view->addMenu(tr("&Colour map"));
-  colormap_group_ = new QActionGroup(this);
-  for (const ColormapInfo& c : colormaps())
-    connect(add_action(colours, QStringLiteral("colormap-%1").arg(c.key), QString::fromLatin1(c.label), QKeySequence(),
-                       true, colormap_group_, c.id == ColormapId::Viridis),
-            &QAction::triggered, this, &MainWindow::apply_style_from_menu);
-  colours->addSeparator();
-  connect(add_action(colours, "reversed", tr("&Reversed"), QKeySequence(), true), &QAction::toggled, this,
-          &MainWindow::apply_style_from_menu);
-
-  QMenu* range = view->addMenu(tr("Colour &range"));
-  range_group_ = new QActionGroup(this);
-  connect(add_action(range, "range-automatic", tr("&Automatic (each pane)"), QKeySequence(), true, range_group_, true),
-          &QAction::triggered, this, [this] { compare_->set_range_mode(RangeMode::Automatic); });
-  connect(add_action(range, "range-shared", tr("&Shared between panes"), QKeySequence(), true, range_group_),
-          &QAction::triggered, this, [this] { compare_->set_range_mode(RangeMode::Shared); });
-  connect(
-      add_action(range, "range-percentile", tr("&Percentile clamp (each pane)"), QKeySequence(), true, range_group_),
-      &QAction::triggered, this, [this] { compare_->set_range_mode(RangeMode::Percentile); });
-  connect(add_action(range, "range-fixed", tr("&Fixed…"), QKeySequence(), true, range_group_), &QAction::triggered,
-          this, &MainWindow::fixed_range_dialog);
-  range->addSeparator();
-  range->addAction(tr("Set the &clamp percentile…"), this, &MainWindow::clamp_percent_dialog);
-  connect(add_action(range, "log-scale", tr("&Logarithmic scale"), QKeySequence(), true), &QAction::toggled, this,
-          &MainWindow::apply_style_from_menu);
-  QAction* colour_all =
-      add_action(view, "colour-all", tr("Colour reference and distorted panes too"), QKeySequence(), true);
-  colour_all->setToolTip(tr("Show the selected metric's maps on the reference and distorted panes as well"));
-  connect(colour_all, &QAction::toggled, this, &MainWindow::set_colour_all_panes);
-}
-
-void MainWindow::build_camera_actions(QMenu* view) {
-  connect(add_action(view, "fit", tr("&Fit to view"), QKeySequence(Qt::Key_F)), &QAction::triggered, compare_,
-          &CompareView::fit_all);
-  connect(add_action(view, "reset", tr("R&eset camera"), QKeySequence(Qt::Key_R)), &QAction::triggered, compare_,
-          &CompareView::reset_all);
-  connect(add_action(view, "flip", tr("F&lip reference and distorted"), QKeySequence(Qt::Key_X), true),
-          &QAction::toggled, compare_, &CompareView::set_flipped);
-  connect(compare_, &CompareView::flipChanged, this, [this](bool on) {
-    const QSignalBlocker block(action("flip"));
-    action("flip")->setChecked(on);
-  });
-  connect(add_action(view, "blink", tr("&Blink (flip every 0.7 s)"), QKeySequence(Qt::Key_B), true), &QAction::toggled,
-          compare_, &CompareView::set_blinking);
 }
 
 namespace {
@@ -337,32 +248,6 @@ void MainWindow::build_plugin_menus() {
                    tr("(no filter plugin loaded)"), filter_actions_, [this](const auto& f) { filter_dialog(f); });
   fill_plugin_menu(menuBar()->addMenu(tr("&Metrics")), registry_.metrics(), QStringLiteral("metric"),
                    tr("(no metric plugin loaded)"), metric_actions_, [this](const auto& m) { metric_dialog(m); });
-}
-
-void MainWindow::apply_style_from_menu() {
-  ViewStyle style;
-  for (Shading s : kShadings)
-    if (action(QStringLiteral("shading-%1").arg(shading_key(s)))->isChecked()) style.shading = s;
-  for (const ColormapInfo& c : colormaps())
-    if (action(QStringLiteral("colormap-%1").arg(c.key))->isChecked()) style.colormap = c.id;
-  style.lighting = action("lighting")->isChecked();
-  style.reversed = action("reversed")->isChecked();
-  style.log_scale = action("log-scale")->isChecked();
-  compare_->set_style(style);
-}
-
-// Menu checks from the views' state (after a session restored it).
-void MainWindow::sync_menus() {
-  const ViewStyle& style = compare_->style();
-  const QSignalBlocker block_lighting(action("lighting"));
-  const QSignalBlocker block_reversed(action("reversed"));
-  const QSignalBlocker block_log(action("log-scale"));
-  action(QStringLiteral("shading-%1").arg(shading_key(style.shading)))->setChecked(true);
-  action(QStringLiteral("colormap-%1").arg(colormap_info(style.colormap).key))->setChecked(true);
-  action(QStringLiteral("range-%1").arg(range_mode_key(compare_->range_mode())))->setChecked(true);
-  action("lighting")->setChecked(style.lighting);
-  action("reversed")->setChecked(style.reversed);
-  action("log-scale")->setChecked(style.log_scale);
 }
 
 void MainWindow::log(const QString& text, bool error) {
@@ -991,47 +876,6 @@ void MainWindow::colour_bar_dialog() {
     log(tr("Colour bar written to %1").arg(file));
 }
 
-void MainWindow::fixed_range_dialog() {
-  QDialog dialog(this);
-  dialog.setWindowTitle(tr("Fixed colour range"));
-  auto* form = new QFormLayout(&dialog);
-  auto* lo = new QDoubleSpinBox(&dialog);
-  auto* hi = new QDoubleSpinBox(&dialog);
-  for (QDoubleSpinBox* box : {lo, hi}) {
-    box->setDecimals(8);
-    box->setRange(-1e12, 1e12);
-  }
-  ValueRange current = compare_->fixed_range();
-  if (const auto f = field_for(shown_metric_, shown_map_); f && compare_->range_mode() != RangeMode::Fixed)
-    current = f->range;
-  lo->setValue(current.lo);
-  hi->setValue(current.hi);
-  form->addRow(tr("Low end:"), lo);
-  form->addRow(tr("High end:"), hi);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  form->addRow(buttons);
-  if (dialog.exec() != QDialog::Accepted || lo->value() > hi->value()) {
-    action(QStringLiteral("range-%1").arg(range_mode_key(compare_->range_mode())))->setChecked(true);
-    return;
-  }
-  compare_->set_range_mode(RangeMode::Fixed, {lo->value(), hi->value()});
-}
-
-void MainWindow::clamp_percent_dialog() {
-  bool ok = false;
-  const double percent = QInputDialog::getDouble(
-      this, tr("Percentile clamp"),
-      tr("Each pane shows its p-th to (100 − p)-th percentile; the values outside take the end colours and are "
-         "counted in the legend.\np (percent):"),
-      compare_->clamp_percent(), 0.0, 49.0, 2, &ok);
-  if (!ok) return;
-  compare_->set_clamp_percent(percent);
-  compare_->set_range_mode(RangeMode::Percentile);
-  action("range-percentile")->setChecked(true);
-}
-
 void MainWindow::about_plugins() {
   QString text;
   auto entry = [this](const PluginInfo& info, const char* kind) {
@@ -1106,7 +950,7 @@ void MainWindow::replay_session(const QJsonObject& session) {
           document_.set_slot(role, {ids[static_cast<std::size_t>(s.model)], s.version});
       }
       compare_->restore_state(session.value("view").toObject());
-      sync_menus();
+      view_menus_->sync();
       set_colour_all_panes(session.value("colour_all").toBool());
       smoothing_->select_filter(session.value("smoothing_filter").toString());
       const QJsonObject selected = session.value("selected").toObject();

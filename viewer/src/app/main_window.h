@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "app/job_runner.h"
+#include "app/view_menus.h"
 #include "document/document.h"
 #include "panels/metric_panel.h"
 #include "render/compare_view.h"
@@ -98,15 +99,8 @@ class MainWindow : public QMainWindow {
   void build_menus();
   void build_file_menu();
   void build_view_menu();
-  void build_layout_menu(QMenu* menu);
-  void build_style_menus(QMenu* view);
-  void build_camera_actions(QMenu* view);
-  QAction* add_action(QMenu* menu, const QString& name, const QString& text, const QKeySequence& keys = {},
-                      bool checkable = false, QActionGroup* group = nullptr, bool checked = false);
   void build_plugin_menus();
   void build_status_bar();
-  void apply_style_from_menu();
-  void sync_menus();
   void comparison_changed();
   void update_panes();
   void update_actions();
@@ -136,8 +130,6 @@ class MainWindow : public QMainWindow {
   void colour_bar_dialog();
   void session_dialog(bool save);
   void export_dialog(bool as_spec);
-  void fixed_range_dialog();
-  void clamp_percent_dialog();
   void remember_recent(const QStringList& paths);
   void fill_recent_menu();
   void about_plugins();
@@ -163,13 +155,10 @@ class MainWindow : public QMainWindow {
   QLabel* job_label_;
   QPushButton* cancel_button_;
   QMenu* recent_menu_ = nullptr;
-  std::map<QString, QAction*> actions_;
+  ActionTable actions_;
+  ViewMenus* view_menus_ = nullptr;
   std::map<QString, QAction*> filter_actions_;
   std::map<QString, QAction*> metric_actions_;
-  QActionGroup* shading_group_ = nullptr;
-  QActionGroup* colormap_group_ = nullptr;
-  QActionGroup* range_group_ = nullptr;
-  QActionGroup* layout_group_ = nullptr;
   int progress_job_ = 0;
   bool colour_all_ = false;
   QString shown_metric_;
