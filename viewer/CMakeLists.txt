@@ -16,6 +16,7 @@ set(viewer_qt_sources
   src/app/benchmark_live.cpp
   src/app/headless.cpp
   src/app/job_runner.cpp
+  src/app/live_preview.cpp
   src/app/main_window.cpp
   src/app/view_menus.cpp
   src/document/document.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/main_window.h"
 
+#include "app/live_preview.h"
 #include "app/view_menus.h"
 
 #include <QActionGroup>
@@ -43,24 +44,6 @@ namespace {
 
 constexpr int kRecentFiles = 10;
 
-// "laplacian factor=0.3 iterations=10": how a filter made a version.
-QString filter_label(const Filter& filter, const ParamValues& params, const Mesh* input) {
-  return QStringLiteral("%1 %2").arg(QString::fromStdString(filter.info().id),
-                                     describe_values(filter.parameters(), params, input));
-}
-
-// What the filter makes of `input`, as a version that remembers the filter and its
-// parameters, so that a saved session can make it again.
-Version filtered_version(const Filter& filter, const MeshPtr& input, const ParamValues& params, Progress& progress,
-                         const QString& label) {
-  MeshPtr output = apply_filter(filter, *input, params, progress);
-  progress.check_cancel();
-  Version v = make_version(std::move(output), label);
-  v.filter_id = QString::fromStdString(filter.info().id);
-  v.params = params.all();
-  return v;
-}
-
 QAction* find_action(const std::map<QString, QAction*>& actions, const QString& name) {
   auto it = actions.find(name);
   return it == actions.end() ? nullptr : it->second;
@@ -77,6 +60,7 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent) : QMainW
   compare_ = new CompareView(this);
   setCentralWidget(compare_);
   build_docks();
+  preview_ = new LivePreview(document_, jobs_, *smoothing_, this);
   build_menus();
   build_status_bar();
 
@@ -91,7 +75,9 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent) : QMainW
   });
   connect(compare_, &CompareView::pickChanged, this, &MainWindow::update_pick);
   connect(metrics_, &MetricPanel::message, this, [this](const QString& text, bool error) { log(text, error); });
-  connect(smoothing_, &SmoothingPanel::previewRequested, this, &MainWindow::start_preview);
+  connect(smoothing_, &SmoothingPanel::previewRequested, preview_, &LivePreview::request);
+  connect(preview_, &LivePreview::changed, this, &MainWindow::preview_changed);
+  connect(preview_, &LivePreview::message, this, [this](const QString& text, bool error) { log(text, error); });
   connect(smoothing_, &SmoothingPanel::applyRequested, this, &MainWindow::apply_smoothing);
   connect(smoothing_, &SmoothingPanel::discardRequested, this, &MainWindow::discard_preview);
   connect(models_, &ModelsPanel::saveRequested, this,
@@ -113,6 +99,9 @@ MainWindow::~MainWindow() {
   jobs_.shut_down();
   jobs_.wait_idle(60000);
 }
+
+MeshPtr MainWindow::preview_mesh() const { return preview_->version() ? preview_->version()->mesh : nullptr; }
+bool MainWindow::preview_pending() const { return preview_->pending(); }
 
 QAction* MainWindow::filter_action(const QString& id) const { return find_action(filter_actions_, id); }
 QAction* MainWindow::metric_action(const QString& id) const { return find_action(metric_actions_, id); }
@@ -450,13 +439,13 @@ ComparedPair MainWindow::compared_pair() const {
     pair.reference_serial = ref->serial;
     pair.labels.reference = side_label(document_, Role::Reference);
   }
-  if (preview_.version.mesh) {
-    pair.distorted = preview_.version.mesh;
-    pair.distorted_serial = preview_.version.serial;
+  if (const Version* preview = preview_->version()) {
+    pair.distorted = preview->mesh;
+    pair.distorted_serial = preview->serial;
     const Model* model = document_.model(document_.slot(Role::Distorted).model);
     const QString file = model ? QFileInfo(model->path).fileName() : QString();
-    pair.labels.distorted = tr("%1, preview %2").arg(file, preview_.version.label).toStdString();
-    pair.preview = preview_.version.label;
+    pair.labels.distorted = tr("%1, preview %2").arg(file, preview->label).toStdString();
+    pair.preview = preview->label;
   } else if (const Version* dist = document_.resolve(Role::Distorted)) {
     pair.distorted = dist->mesh;
     pair.distorted_serial = dist->serial;
@@ -505,7 +494,7 @@ std::shared_ptr<const ScalarField> MainWindow::field_on(const QString& metric_id
 
 void MainWindow::update_pick() {
   const Version* ref = document_.resolve(Role::Reference);
-  const Version* dist = preview_.version.render ? &preview_.version : document_.resolve(Role::Distorted);
+  const Version* dist = preview_->version() ? preview_->version() : document_.resolve(Role::Distorted);
   pick_->show_pick(compare_->pick(), ref ? ref->render.get() : nullptr, dist ? dist->render.get() : nullptr,
                    metrics_->results());
 }
@@ -537,12 +526,13 @@ void MainWindow::update_panes() {
     if (colour_all_) r.field = field_on(shown_metric_, MapDomain::Reference);
   }
   // The metric panel describes the preview while one is shown, so its maps go on it.
-  const bool preview = preview_.version.render != nullptr;
-  if (preview) dist = &preview_.version;
+  const Version* previewed = preview_->version();
+  const bool preview = previewed != nullptr;
+  if (preview) dist = previewed;
   PaneContent d;
   if (dist) {
     d.geometry = dist->render;
-    d.caption = preview ? tr("Distorted · preview: %1").arg(preview_.version.label)
+    d.caption = preview ? tr("Distorted · preview: %1").arg(previewed->label)
                         : tr("Distorted · %1").arg(document_.describe(Role::Distorted));
     d.material = kDistortedMaterial;
     if (colour_all_ || single) d.field = field_on(shown_metric_, MapDomain::Distorted);
@@ -567,80 +557,23 @@ void MainWindow::update_panes() {
 
 // ---- interactive smoothing ----------------------------------------------------
 
-void MainWindow::start_preview() {
-  const auto filter = smoothing_->filter();
-  const Model* model = document_.model(document_.active_model());
-  if (!filter || !model) return;
-  if (preview_job_) {
-    // One preview at a time. The running one is let finish rather than cancelled:
-    // a slider that keeps moving would otherwise cancel every preview that takes
-    // longer than the debounce, and nothing would show until the hand stops.
-    preview_again_ = true;
-    return;
-  }
-  if (const auto refusal = filter_refusal(*filter, *model)) {
-    smoothing_->set_status(*refusal);
-    return;
-  }
-  const Version& source = model->current_version();
-  const MeshPtr input = source.mesh;
-  const int serial = source.serial;
-  const auto values = smoothing_->values();
-  const int generation = ++preview_generation_;
-  preview_job_ = jobs_.start(
-      tr("Preview: %1").arg(QString::fromStdString(filter->info().name)),
-      [this, filter, input, values, serial, generation](Progress& progress) {
-        const ParamValues params = resolve_parameters(filter->parameters(), input.get(), values);
-        auto preview = std::make_shared<Preview>(Preview{
-            filtered_version(*filter, input, params, progress, filter_label(*filter, params, input.get())), serial});
-        return JobRunner::Continuation([this, preview, generation] {
-          if (generation != preview_generation_) return;
-          preview_ = std::move(*preview);
-          preview_.version.serial = document_.next_serial();
-          update_pair();
-          update_panes();
-          // More previews are likely to follow while the slider moves.
-          compare_->view(CompareView::DistortedPane)->show_transient();
-        });
-      },
-      true);
-}
-
-bool MainWindow::drop_preview() {
-  ++preview_generation_;
-  if (preview_job_) jobs_.cancel(preview_job_);
-  preview_again_ = false;
-  if (!preview_.version.render) return false;
-  preview_ = Preview{};
-  return true;
-}
-
 void MainWindow::discard_preview() {
-  if (!drop_preview()) return;
+  if (!preview_->drop()) return;
   update_pair();
   update_panes();
 }
 
+void MainWindow::preview_changed() {
+  update_pair();
+  update_panes();
+  // More previews are likely to follow while the slider moves.
+  if (preview_->version()) compare_->view(CompareView::DistortedPane)->show_transient();
+}
+
 void MainWindow::apply_smoothing() {
-  const auto filter = smoothing_->filter();
-  const int model_id = document_.active_model();
-  const Model* model = document_.model(model_id);
-  if (!filter || !model) return;
-  const auto values = smoothing_->values();
-  const ParamValues params = resolve_parameters(filter->parameters(), model->current_version().mesh.get(), values);
-  // The preview on screen is exactly what Apply asks for: keep it instead of recomputing.
-  const Version& shown = preview_.version;
-  if (shown.mesh && preview_.source_serial == model->current_version().serial &&
-      shown.filter_id == QString::fromStdString(filter->info().id) && shown.params == params.all()) {
-    // The version keeps the preview's serial, so the metrics computed for the
-    // preview are the new pair's.
-    Version v = shown;
-    drop_preview();
-    document_.push_version(model_id, std::move(v));
-    log(tr("Applied %1").arg(document_.describe(Role::Distorted)));
-    return;
-  }
-  run_filter(filter, values);
+  // The preview on screen is exactly what Apply asks for: it becomes the version.
+  if (preview_->apply()) return;
+  if (const auto filter = smoothing_->filter()) run_filter(filter, smoothing_->values());
 }
 
 // ---- jobs ---------------------------------------------------------------------
@@ -664,17 +597,6 @@ void MainWindow::job_progress(int id, double fraction, const QString& stage) {
 
 void MainWindow::job_finished(int id, const QString& title, JobOutcome outcome, const QString& message, double seconds,
                               bool background) {
-  if (id == preview_job_) {
-    preview_job_ = 0;
-    if (outcome == JobOutcome::Finished)
-      smoothing_->set_status(tr("Preview ready in %1 s.").arg(seconds, 0, 'f', 2));
-    else if (outcome == JobOutcome::Failed)
-      smoothing_->set_status(tr("Preview failed: %1").arg(message));
-    if (preview_again_) {
-      preview_again_ = false;
-      start_preview();
-    }
-  }
   if (outcome == JobOutcome::Failed)
     log(tr("%1 failed: %2").arg(title, message), true);
   else if (outcome == JobOutcome::Cancelled && !background)
@@ -988,7 +910,7 @@ bool MainWindow::export_comparison(const QString& file, bool as_spec, QString* e
   }
   if (!save_file(file, text.toUtf8(), error)) return false;
   log(tr("Comparison exported to %1%2")
-          .arg(file, preview_.version.mesh ? tr(" (without the preview, which is not applied)") : QString()));
+          .arg(file, preview_->version() ? tr(" (without the preview, which is not applied)") : QString()));
   return true;
 }
 

@@ -36,6 +36,7 @@ class Metric;
 
 namespace meshqa::viewer {
 
+class LivePreview;
 class ModelsPanel;
 class PickPanel;
 class SmoothingPanel;
@@ -66,8 +67,8 @@ class MainWindow : public QMainWindow {
   QAction* action(const QString& name) const;  // "undo", "redo", "cancel", "flip", ...
 
   // The mesh the distorted pane shows while a preview is up (null otherwise).
-  MeshPtr preview_mesh() const { return preview_.version.mesh; }
-  bool preview_pending() const { return preview_job_ != 0; }
+  MeshPtr preview_mesh() const;
+  bool preview_pending() const;
 
   bool save_screenshot(const QString& file, QString* error);
   // The panes without their title bars at `scale` times their size (PNG), and the
@@ -108,11 +109,9 @@ class MainWindow : public QMainWindow {
   // "Laplacian does not apply to cow: …", or nothing when the filter can run.
   std::optional<QString> filter_refusal(const Filter& filter, const Model& model) const;
   void metric_dialog(const std::shared_ptr<const Metric>& metric);
-  void start_preview();
   void apply_smoothing();
-  // Forgets the preview (and cancels the one being made); true if one was shown.
-  bool drop_preview();
   void discard_preview();
+  void preview_changed();
   ComparedPair compared_pair() const;
   void update_pair();
   void update_pick();
@@ -166,16 +165,7 @@ class MainWindow : public QMainWindow {
   // Fields of the panel's results: "reference serial:distorted serial/metric/map".
   std::map<QString, std::shared_ptr<const ScalarField>> field_cache_;
 
-  // What the distorted pane shows while the smoothing slider is live: Apply
-  // pushes the version as it is when the slider still matches it.
-  struct Preview {
-    Version version;
-    int source_serial = 0;  // of the version it was made from
-  };
-  Preview preview_;
-  int preview_job_ = 0;
-  bool preview_again_ = false;
-  int preview_generation_ = 0;
+  LivePreview* preview_ = nullptr;
 };
 
 }  // namespace meshqa::viewer

@@ -1,11 +1,45 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "document/document.h"
 
+#include <QStringList>
 #include <algorithm>
+
+#include "meshqa/plugin.h"
+#include "meshqa/progress.h"
 
 #include "render/mesh_arrays.h"
 
 namespace meshqa::viewer {
+
+QString describe_values(const ParamList& specs, const ParamValues& values, const Mesh* mesh) {
+  QStringList parts;
+  for (const ParamSpec& spec : specs) {
+    if (!values.has(spec.name)) continue;
+    const ParamValue& v = values.get(spec.name);
+    // Switches only when they differ from the default; every number, as it sets the strength.
+    if (spec.type == ParamType::Bool && v == default_value(spec, mesh)) continue;
+    parts << QStringLiteral("%1=%2").arg(QString::fromStdString(spec.name), QString::fromStdString(format_value(v)));
+  }
+  return parts.isEmpty() ? QStringLiteral("(defaults)") : parts.join(QLatin1Char(' '));
+}
+
+// "laplacian factor=0.3 iterations=10": how a filter made a version.
+QString filter_label(const Filter& filter, const ParamValues& params, const Mesh* input) {
+  return QStringLiteral("%1 %2").arg(QString::fromStdString(filter.info().id),
+                                     describe_values(filter.parameters(), params, input));
+}
+
+// What the filter makes of `input`, as a version that remembers the filter and its
+// parameters, so that a saved session can make it again.
+Version filtered_version(const Filter& filter, const MeshPtr& input, const ParamValues& params, Progress& progress,
+                         const QString& label) {
+  MeshPtr output = apply_filter(filter, *input, params, progress);
+  progress.check_cancel();
+  Version v = make_version(std::move(output), label);
+  v.filter_id = QString::fromStdString(filter.info().id);
+  v.params = params.all();
+  return v;
+}
 
 Version make_version(MeshPtr mesh, const QString& label, std::shared_ptr<const RenderData> render) {
   Version v;

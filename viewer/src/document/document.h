@@ -18,7 +18,13 @@
 
 #include "document/result_cache.h"
 #include "document/viewer_mesh.h"
+#include "meshqa/parameters.h"
 #include "render/render_data.h"
+
+namespace meshqa {
+class Filter;
+class Progress;
+}  // namespace meshqa
 
 namespace meshqa::viewer {
 
@@ -58,6 +64,16 @@ struct SlotRef {
 
 // A version of `mesh` with its arrays for the renderer, built here unless given.
 Version make_version(MeshPtr mesh, const QString& label, std::shared_ptr<const RenderData> render = nullptr);
+
+// "factor=0.3 iterations=10": every number and choice, and the switches that
+// differ from their defaults.
+QString describe_values(const ParamList& specs, const ParamValues& values, const Mesh* mesh);
+// "laplacian factor=0.3 iterations=10": how a filter made a version.
+QString filter_label(const Filter& filter, const ParamValues& params, const Mesh* input);
+// What the filter makes of `input`, as a version that remembers the filter and its
+// parameters, so that a saved session can make it again.
+Version filtered_version(const Filter& filter, const MeshPtr& input, const ParamValues& params, Progress& progress,
+                         const QString& label);
 
 enum class Role { Reference, Distorted };
 

@@ -217,16 +217,4 @@ ParamDialog::ParamDialog(const PluginInfo& info, const ParamList& specs, const M
   layout->addWidget(buttons);
 }
 
-QString describe_values(const ParamList& specs, const ParamValues& values, const Mesh* mesh) {
-  QStringList parts;
-  for (const ParamSpec& spec : specs) {
-    if (!values.has(spec.name)) continue;
-    const ParamValue& v = values.get(spec.name);
-    // Switches only when they differ from the default; every number, as it sets the strength.
-    if (spec.type == ParamType::Bool && v == default_value(spec, mesh)) continue;
-    parts << QStringLiteral("%1=%2").arg(QString::fromStdString(spec.name), QString::fromStdString(format_value(v)));
-  }
-  return parts.isEmpty() ? QStringLiteral("(defaults)") : parts.join(QLatin1Char(' '));
-}
-
 }  // namespace meshqa::viewer

@@ -83,8 +83,4 @@ class ParamDialog : public QDialog {
   ParamForm* form_;
 };
 
-// "factor=0.3 iterations=10": every number and choice, and the switches that
-// differ from their defaults.
-QString describe_values(const ParamList& specs, const ParamValues& values, const Mesh* mesh);
-
 }  // namespace meshqa::viewer
