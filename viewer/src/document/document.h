@@ -21,11 +21,6 @@
 #include "meshqa/parameters.h"
 #include "render/render_data.h"
 
-namespace meshqa {
-class Filter;
-class Progress;
-}  // namespace meshqa
-
 namespace meshqa::viewer {
 
 struct Version {
