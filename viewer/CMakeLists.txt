@@ -14,10 +14,13 @@ set(viewer_qt_sources
   src/app/app_options.cpp
   src/app/benchmark.cpp
   src/app/benchmark_live.cpp
+  src/app/file_actions.cpp
   src/app/headless.cpp
   src/app/job_runner.cpp
   src/app/live_preview.cpp
   src/app/main_window.cpp
+  src/app/pane_contents.cpp
+  src/app/plugin_actions.cpp
   src/app/view_menus.cpp
   src/document/document.cpp
   src/document/history_export.cpp

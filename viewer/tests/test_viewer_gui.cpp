@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMenuBar>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProcess>
@@ -177,6 +178,9 @@ class ViewerGui : public QObject {
   void cleanup() { window_.reset(); }
 
   void opens_the_bundled_sample() {
+    QStringList menus;
+    for (QAction* a : window_->menuBar()->actions()) menus << a->text().remove(QLatin1Char('&'));
+    QCOMPARE(menus, QStringList({"File", "Edit", "View", "Filters", "Metrics", "Help"}));
     open_bunny();
     const Version* v = doc().resolve(Role::Distorted);
     QVERIFY(v);

@@ -31,13 +31,15 @@ class QPushButton;
 namespace meshqa {
 class PluginRegistry;
 class Filter;
-class Metric;
 }  // namespace meshqa
 
 namespace meshqa::viewer {
 
+class FileActions;
 class LivePreview;
 class ModelsPanel;
+class PaneContents;
+class PluginActions;
 class PickPanel;
 class SmoothingPanel;
 
@@ -98,17 +100,11 @@ class MainWindow : public QMainWindow {
  private:
   void build_docks();
   void build_menus();
-  void build_file_menu();
   void build_view_menu();
-  void build_plugin_menus();
   void build_status_bar();
   void comparison_changed();
   void update_panes();
   void update_actions();
-  void filter_dialog(const std::shared_ptr<const Filter>& filter);
-  // "Laplacian does not apply to cow: …", or nothing when the filter can run.
-  std::optional<QString> filter_refusal(const Filter& filter, const Model& model) const;
-  void metric_dialog(const std::shared_ptr<const Metric>& metric);
   void apply_smoothing();
   void discard_preview();
   void preview_changed();
@@ -121,25 +117,6 @@ class MainWindow : public QMainWindow {
   void job_progress(int id, double fraction, const QString& stage);
   void job_finished(int id, const QString& title, JobOutcome outcome, const QString& message, double seconds,
                     bool background);
-  void open_dialog();
-  void save_dialog(bool with_map);
-  void save_version_dialog(int model_id, int version, bool with_map);
-  void screenshot_dialog();
-  void pane_image_dialog();
-  void colour_bar_dialog();
-  void session_dialog(bool save);
-  void export_dialog(bool as_spec);
-  void remember_recent(const QStringList& paths);
-  void fill_recent_menu();
-  void about_plugins();
-  std::shared_ptr<const ScalarField> field_for(const QString& metric_id, const QString& map_name);
-  std::shared_ptr<const ScalarField> field_on(const QString& metric_id, MapDomain domain);
-  void replay_session(const QJsonObject& session);
-  // A mesh file as the first version of a model (worker thread), and that model
-  // added to the document (GUI thread), for files and sessions alike.
-  static Version loaded_version(const QString& path);
-  int add_loaded_model(const QString& name, const QString& path, Version version,
-                       std::optional<Role> side = std::nullopt);
 
   const PluginRegistry& registry_;
   Document document_;
@@ -153,19 +130,14 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_;
   QLabel* job_label_;
   QPushButton* cancel_button_;
-  QMenu* recent_menu_ = nullptr;
   ActionTable actions_;
   ViewMenus* view_menus_ = nullptr;
-  std::map<QString, QAction*> filter_actions_;
-  std::map<QString, QAction*> metric_actions_;
   int progress_job_ = 0;
-  bool colour_all_ = false;
-  QString shown_metric_;
-  QString shown_map_;
-  // Fields of the panel's results: "reference serial:distorted serial/metric/map".
-  std::map<QString, std::shared_ptr<const ScalarField>> field_cache_;
+  std::unique_ptr<PaneContents> panes_;
 
   LivePreview* preview_ = nullptr;
+  FileActions* files_ = nullptr;
+  PluginActions* plugins_ = nullptr;
 };
 
 }  // namespace meshqa::viewer

@@ -512,24 +512,7 @@ void MeshView::draw_marker(QPainter& painter) {
   if (marked_vertex_ < 0 || !data_ || static_cast<std::size_t>(marked_vertex_) >= data_->vertex_count()) return;
   const float* p = &data_->positions[3 * static_cast<std::size_t>(marked_vertex_)];
   const QVector3D ndc = mvp().map(QVector3D(p[0], p[1], p[2]));
-  const QPointF at((ndc.x() + 1) * width() / 2, (1 - ndc.y()) * height() / 2);
-  painter.save();
-  painter.setRenderHint(QPainter::Antialiasing, true);
-  painter.setBrush(Qt::NoBrush);
-  painter.setPen(QPen(Qt::white, 4));
-  painter.drawEllipse(at, 7, 7);
-  painter.setPen(QPen(QColor(220, 30, 60), 2));
-  painter.drawEllipse(at, 7, 7);
-  painter.drawLine(at + QPointF(-12, 0), at + QPointF(-8, 0));
-  painter.drawLine(at + QPointF(8, 0), at + QPointF(12, 0));
-  painter.drawLine(at + QPointF(0, -12), at + QPointF(0, -8));
-  painter.drawLine(at + QPointF(0, 8), at + QPointF(0, 12));
-  const QString label = QStringLiteral("#%1").arg(marked_vertex_);
-  const QRectF box(at + QPointF(12, -22), QSizeF(painter.fontMetrics().horizontalAdvance(label) + 8, 16));
-  painter.fillRect(box, QColor(255, 255, 255, 210));
-  painter.setPen(QColor(20, 20, 28));
-  painter.drawText(box, Qt::AlignCenter, label);
-  painter.restore();
+  draw_pick_marker(painter, QPointF((ndc.x() + 1) * width() / 2, (1 - ndc.y()) * height() / 2), marked_vertex_);
 }
 
 void MeshView::edited(bool interacting) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/picking.h"
 
+#include <QPainter>
 #include <cmath>
 #include <limits>
 
@@ -78,6 +79,26 @@ std::uint32_t corresponding_vertex(const RenderData& from, std::uint32_t v, cons
     }
   }
   return nearest;
+}
+
+void draw_pick_marker(QPainter& painter, const QPointF& at, int vertex) {
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  painter.setBrush(Qt::NoBrush);
+  painter.setPen(QPen(Qt::white, 4));
+  painter.drawEllipse(at, 7, 7);
+  painter.setPen(QPen(QColor(220, 30, 60), 2));
+  painter.drawEllipse(at, 7, 7);
+  painter.drawLine(at + QPointF(-12, 0), at + QPointF(-8, 0));
+  painter.drawLine(at + QPointF(8, 0), at + QPointF(12, 0));
+  painter.drawLine(at + QPointF(0, -12), at + QPointF(0, -8));
+  painter.drawLine(at + QPointF(0, 8), at + QPointF(0, 12));
+  const QString label = QStringLiteral("#%1").arg(vertex);
+  const QRectF box(at + QPointF(12, -22), QSizeF(painter.fontMetrics().horizontalAdvance(label) + 8, 16));
+  painter.fillRect(box, QColor(255, 255, 255, 210));
+  painter.setPen(QColor(20, 20, 28));
+  painter.drawText(box, Qt::AlignCenter, label);
+  painter.restore();
 }
 
 }  // namespace meshqa::viewer
