@@ -52,6 +52,9 @@ target_link_libraries(meshqa_viewer_lib PUBLIC
 set_target_properties(meshqa_viewer_lib PROPERTIES AUTOMOC ON)
 # Qt's `emit`/`signals` macros break TBB's headers, which CGAL includes.
 target_compile_definitions(meshqa_viewer_lib PUBLIC QT_NO_KEYWORDS)
+# The interpreter the Python module is built for: an exported script names it, as
+# `meshqa plot` does (another python3 may come first on PATH without numpy).
+target_compile_definitions(meshqa_viewer_lib PRIVATE MESHQA_PYTHON="${Python3_EXECUTABLE}")
 meshqa_set_warnings(meshqa_viewer_lib)
 meshqa_use_pch(meshqa_viewer_lib)
 # The precompiled header holds CGAL: only the mesh sources gain from it, the others

@@ -70,8 +70,7 @@ Release drag_and_release(MainWindow& window, int from, int to, int timeout_ms) {
       [&] {
         const double t = clock.nsecsElapsed() * 1e-9;
         // The preview of the slider's last value: nothing asked for or computing.
-        const bool final_preview =
-            !window.smoothing().request_pending() && !window.preview_pending() && window.preview_mesh();
+        const bool final_preview = window.preview_current();
         if (final_preview && window.preview_mesh() != seen) {
           r.preview_s = t;
           r.cheap_s = r.all_s = -1;

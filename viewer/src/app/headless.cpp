@@ -158,8 +158,8 @@ int open_content(MainWindow& window, const AppOptions& o) {
     window.smoothing().set_strength(o.preview);
     const bool shown = wait_until(
         [&] {
-          return !window.smoothing().request_pending() && !window.preview_pending() && window.preview_mesh() &&
-                 window.metrics().pair().distorted == window.preview_mesh() && !window.metrics().busy();
+          return window.preview_current() && window.metrics().pair().distorted == window.preview_mesh() &&
+                 !window.metrics().busy();
         },
         o.timeout_s * 1000);
     if (!shown) {

@@ -86,6 +86,9 @@ MainWindow::~MainWindow() {
 
 MeshPtr MainWindow::preview_mesh() const { return preview_->version() ? preview_->version()->mesh : nullptr; }
 bool MainWindow::preview_pending() const { return preview_->pending(); }
+bool MainWindow::preview_current() const {
+  return preview_->version() && !preview_->pending() && !smoothing_->request_pending();
+}
 
 QAction* MainWindow::filter_action(const QString& id) const { return plugins_->filter_action(id); }
 QAction* MainWindow::metric_action(const QString& id) const { return plugins_->metric_action(id); }
@@ -250,12 +253,14 @@ ComparedPair MainWindow::compared_pair() const {
   return pair;
 }
 
-void MainWindow::update_pair() {
+bool MainWindow::update_pair() {
   ComparedPair pair = compared_pair();
-  if (!pair.same_as(metrics_->pair())) panes_->forget_fields();
+  if (pair.same_as(metrics_->pair())) return false;
+  panes_->forget_fields();
   // The panel's refresh selects the metric anew (mapSelected → show_map), which
   // updates the panes and the actions.
   metrics_->set_pair(std::move(pair));
+  return true;
 }
 
 // ---- panes and maps ---------------------------------------------------------
@@ -287,14 +292,11 @@ void MainWindow::update_panes() {
 // ---- interactive smoothing ----------------------------------------------------
 
 void MainWindow::discard_preview() {
-  if (!preview_->drop()) return;
-  update_pair();
-  update_panes();
+  if (preview_->drop() && !update_pair()) update_panes();
 }
 
 void MainWindow::preview_changed() {
-  update_pair();
-  update_panes();
+  if (!update_pair()) update_panes();
   // More previews are likely to follow while the slider moves.
   if (preview_->version()) compare_->view(CompareView::DistortedPane)->show_transient();
 }
@@ -349,7 +351,7 @@ void MainWindow::cancel_jobs() {
   if (jobs_.foreground_count() > 0) {
     jobs_.cancel_foreground();
     statusBar()->showMessage(tr("Cancelling…"), 3000);
-  } else if (jobs_.running_count() > 0) {
+  } else {
     jobs_.cancel_all();
     statusBar()->showMessage(tr("Cancelling background work…"), 3000);
   }

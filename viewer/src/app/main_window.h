@@ -71,6 +71,9 @@ class MainWindow : public QMainWindow {
   // The mesh the distorted pane shows while a preview is up (null otherwise).
   MeshPtr preview_mesh() const;
   bool preview_pending() const;
+  // A preview is on screen and shows the slider's last values: none is asked for
+  // or being made.
+  bool preview_current() const;
 
   bool save_screenshot(const QString& file, QString* error);
   // The panes without their title bars at `scale` times their size (PNG), and the
@@ -109,7 +112,9 @@ class MainWindow : public QMainWindow {
   void discard_preview();
   void preview_changed();
   ComparedPair compared_pair() const;
-  void update_pair();
+  // Hands the panel the pair to describe; true when it changed (the panel's refresh
+  // then updates the panes).
+  bool update_pair();
   void update_pick();
   void undo();
   void redo();

@@ -8,8 +8,9 @@
 #include <QJsonObject>
 #include <QStringList>
 #include <cctype>
-#include <charconv>
 #include <cmath>
+
+#include "meshqa/result.h"
 
 namespace meshqa::viewer {
 namespace {
@@ -103,9 +104,7 @@ std::string python_literal(const ParamValue& value) {
   if (const double* d = std::get_if<double>(&value)) {
     if (std::isnan(*d)) return "float('nan')";
     if (std::isinf(*d)) return *d > 0 ? "float('inf')" : "-float('inf')";
-    char buffer[64];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, *d).ptr;  // shortest that reads back exactly
-    std::string text(buffer, end);
+    std::string text = format_number(*d);                             // the shortest text that reads back exactly
     if (text.find_first_of(".e") == std::string::npos) text += ".0";  // a float, not an int
     return text;
   }
@@ -114,10 +113,11 @@ std::string python_literal(const ParamValue& value) {
 
 QString python_script(const SideHistory& reference, const SideHistory& distorted, const MetricOverrides& overrides) {
   QStringList lines{
-      QStringLiteral("#!/usr/bin/env python3"),
+      QStringLiteral("#!" MESHQA_PYTHON),
       QStringLiteral("# The comparison shown in meshqa-viewer on %1, rebuilt from its files and filter steps.")
           .arg(QDateTime::currentDateTime().toString(Qt::ISODate)),
-      QStringLiteral("# Run it with the interpreter the meshqa module was built for (docs/python.md);"),
+      QStringLiteral("# Run it with the interpreter the meshqa module was built for (docs/python.md),"),
+      QStringLiteral("# with the module on PYTHONPATH;"),
       QStringLiteral("# it prints the metric table as CSV."),
       QStringLiteral("import sys"),
       QString(),

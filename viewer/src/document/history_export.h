@@ -37,8 +37,9 @@ using MetricOverrides = std::map<std::string, std::map<std::string, ParamValue>>
 // A Python literal that reads back as exactly this value ("0.3", "True", "'loop'").
 std::string python_literal(const ParamValue& value);
 
-// The script: `python3 SCRIPT` prints the metric table as CSV (17 significant
-// digits), one row per metric, as the viewer's panel has it.
+// The script: run with the module's interpreter (its first line names it), it
+// prints the metric table as CSV (17 significant digits), one row per metric, as
+// the viewer's panel has it.
 QString python_script(const SideHistory& reference, const SideHistory& distorted, const MetricOverrides& overrides);
 
 // The sweep spec, when the reference is a file as loaded and the distorted side is

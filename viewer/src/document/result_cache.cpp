@@ -31,7 +31,6 @@ const CachedOutcome* ResultCache::find(const ResultKey& key) {
   auto it = entries_.find(key);
   if (it == entries_.end()) return nullptr;
   use_order_.splice(use_order_.begin(), use_order_, it->second.use);
-  ++hits_;
   return &it->second.outcome;
 }
 
@@ -59,12 +58,6 @@ void ResultCache::erase_pair(int reference, int distorted) {
     if (it->first.reference == reference && it->first.distorted == distorted) erase(it);
     it = next;
   }
-}
-
-void ResultCache::clear() {
-  entries_.clear();
-  use_order_.clear();
-  bytes_ = 0;
 }
 
 }  // namespace meshqa::viewer

@@ -52,11 +52,8 @@ class ResultCache {
   void store(const ResultKey& key, CachedOutcome outcome);
   // Forgets every metric of one pair (a forced recomputation).
   void erase_pair(int reference, int distorted);
-  void clear();
 
   std::size_t size() const { return entries_.size(); }
-  std::size_t bytes() const { return bytes_; }
-  std::size_t hits() const { return hits_; }
 
  private:
   struct Entry {
@@ -68,7 +65,6 @@ class ResultCache {
 
   std::size_t budget_;
   std::size_t bytes_ = 0;
-  std::size_t hits_ = 0;
   std::map<ResultKey, Entry> entries_;
   std::list<ResultKey> use_order_;  // most recently used first
 };

@@ -43,9 +43,12 @@ ShownScale shown_scale(const ScalarField& field, const ValueRange& range, bool l
 
 namespace {
 
-QString outside_text(const OutsideCounts& outside) {
-  if (outside.below == 0 && outside.above == 0) return {};
-  return QStringLiteral("%L1 below · %L2 above").arg(outside.below).arg(outside.above);
+// "▼ 12 below", "▲ 30 above": only the sides that have values outside.
+QStringList outside_notes(const OutsideCounts& outside) {
+  QStringList notes;
+  if (outside.below > 0) notes << QStringLiteral("▼ %L1 below").arg(outside.below);
+  if (outside.above > 0) notes << QStringLiteral("▲ %L1 above").arg(outside.above);
+  return notes;
 }
 
 }  // namespace
@@ -60,8 +63,9 @@ QString legend_text(const ScalarField& field, const ShownScale& scale) {
   lines << QStringLiteral("Values: %1 … %2 (finite min, max)")
                .arg(QString::fromStdString(format_number(field.range.lo)),
                     QString::fromStdString(format_number(field.range.hi)));
-  if (const QString outside = outside_text(scale.outside); !outside.isEmpty())
-    lines << QStringLiteral("Outside the shown range (drawn in the end colours): %1").arg(outside);
+  if (const QStringList outside = outside_notes(scale.outside); !outside.isEmpty())
+    lines << QStringLiteral("Outside the shown range (drawn in the end colours): %1")
+                 .arg(outside.join(QStringLiteral(" · ")));
   return lines.join(QLatin1Char('\n'));
 }
 
@@ -111,19 +115,19 @@ QRect legend_rect(const QSize& pane) {
 
 namespace {
 
-// Title, map name and unit, one line each, elided to the box; returns the y below.
+// Title, map name, unit, then the scale's notes (log, values outside), one line
+// each; returns the y below.
 int draw_titles(QPainter& painter, const QRect& area, const ScalarField& field, const ShownScale& scale, int pad,
                 bool one_line) {
   QFont font = painter.font();
   font.setPointSizeF(8);
   QFont bold = font;
   bold.setBold(true);
-  const QFontMetrics fm(font), bfm(bold);
   const int text_width = area.width() - 2 * pad;
   int y = area.top() + pad;
   painter.setPen(QColor(20, 20, 28));
   // A line that does not fit wraps once (map names are long identifiers), then elides.
-  auto line = [&](const QString& text, const QFont& f, const QFontMetrics&) {
+  auto line = [&](const QString& text, const QFont& f) {
     painter.setFont(f);
     const QFontMetrics m = painter.fontMetrics();  // of the device drawn on
     QString first = text, rest;
@@ -147,18 +151,16 @@ int draw_titles(QPainter& painter, const QRect& area, const ScalarField& field, 
     }
   };
   const QString unit = field.unit.isEmpty() ? QString() : QStringLiteral("[%1]").arg(field.unit);
-  QStringList notes;
-  if (scale.log) notes << QStringLiteral("log scale");
-  if (scale.outside.below > 0) notes << QStringLiteral("▼ %L1 below").arg(scale.outside.below);
-  if (scale.outside.above > 0) notes << QStringLiteral("▲ %L1 above").arg(scale.outside.above);
+  QStringList notes = outside_notes(scale.outside);
+  if (scale.log) notes.prepend(QStringLiteral("log scale"));
   if (one_line) {
-    QStringList parts{QStringLiteral("%1 · %2 %3").arg(field.metric, field.name, unit)};
-    line((parts + notes).join(QStringLiteral(" · ")), bold, bfm);
+    notes.prepend(QStringLiteral("%1 · %2 %3").arg(field.metric, field.name, unit));
+    line(notes.join(QStringLiteral(" · ")), bold);
   } else {
-    line(field.metric, bold, bfm);
-    line(field.name, font, fm);
-    if (!unit.isEmpty()) line(unit, font, fm);
-    for (const QString& note : notes) line(note, font, fm);
+    line(field.metric, bold);
+    line(field.name, font);
+    if (!unit.isEmpty()) line(unit, font);
+    for (const QString& note : notes) line(note, font);
   }
   painter.setFont(font);
   return y;
