@@ -36,6 +36,7 @@ set(viewer_qt_sources
   src/panels/smoothing_panel.cpp
   src/render/camera.cpp
   src/render/compare_view.cpp
+  src/render/gl_mesh_renderer.cpp
   src/render/gl_support.cpp
   src/render/legend.cpp
   src/render/lod_proxy.cpp

@@ -18,7 +18,11 @@ function(meshqa_viewer_test name)
 endfunction()
 
 # Colour maps, proxy, history, parameter forms, camera, jobs, options, sessions.
-meshqa_viewer_test(test_viewer_units test_viewer_units.cpp test_main.h)
+meshqa_viewer_test(test_viewer_units test_viewer_units.cpp test_main.h test_shapes.h)
+
+# A pane's decisions (level of detail, colours, range, uploads) through a
+# renderer that records them.
+meshqa_viewer_test(test_viewer_panes test_viewer_panes.cpp test_main.h test_shapes.h)
 
 # The whole window on the bundled meshes: dialogs, smoothing, metrics, undo,
 # cancel, screenshots, and the headless command line.

@@ -27,41 +27,12 @@
 #include "render/lod_proxy.h"
 #include "render/picking.h"
 #include "test_main.h"
+#include "test_shapes.h"
 
 namespace meshqa::viewer {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 int byte(float v) { return static_cast<int>(std::lround(v * 255)); }
-
-// A closed UV sphere with rings × segments quads split in two.
-std::shared_ptr<RenderData> sphere(int rings, int segments) {
-  std::vector<float> p;
-  std::vector<std::uint32_t> t;
-  p.insert(p.end(), {0, 0, 1});
-  for (int r = 1; r < rings; ++r) {
-    const double theta = kPi * r / rings;
-    for (int s = 0; s < segments; ++s) {
-      const double phi = 2 * kPi * s / segments;
-      p.insert(p.end(), {static_cast<float>(std::sin(theta) * std::cos(phi)),
-                         static_cast<float>(std::sin(theta) * std::sin(phi)), static_cast<float>(std::cos(theta))});
-    }
-  }
-  p.insert(p.end(), {0, 0, -1});
-  auto ring = [segments](int r, int s) { return static_cast<std::uint32_t>(1 + (r - 1) * segments + (s % segments)); };
-  const auto south = static_cast<std::uint32_t>(p.size() / 3 - 1);
-  for (int s = 0; s < segments; ++s) {
-    t.insert(t.end(), {0, ring(1, s), ring(1, s + 1)});
-    t.insert(t.end(), {south, ring(rings - 1, s + 1), ring(rings - 1, s)});
-  }
-  for (int r = 1; r + 1 < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      t.insert(t.end(), {ring(r, s), ring(r + 1, s), ring(r + 1, s + 1)});
-      t.insert(t.end(), {ring(r, s), ring(r + 1, s + 1), ring(r, s + 1)});
-    }
-  return render_data_from_arrays(std::move(p), std::move(t));
-}
 
 Version version(int vertices, const QString& label) {
   Version v;
@@ -241,7 +212,7 @@ class ViewerUnits : public QObject {
   }
 
   void proxy_is_near_its_budget() {
-    const auto full = sphere(400, 800);  // 638 400 triangles
+    const auto full = test::sphere(400, 800);  // 638 400 triangles
     QVERIFY(full->triangle_count() > 600000);
     const auto proxy = make_proxy(*full, 60000);
     const double ratio = static_cast<double>(proxy->triangle_count()) / 60000.0;
@@ -270,7 +241,7 @@ class ViewerUnits : public QObject {
   }
 
   void normals_point_outwards() {
-    const auto s = sphere(20, 40);
+    const auto s = test::sphere(20, 40);
     for (std::size_t v = 0; v < s->vertex_count(); ++v) {
       const float* p = &s->positions[3 * v];
       const float* n = &s->normals[3 * v];

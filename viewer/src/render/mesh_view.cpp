@@ -4,14 +4,10 @@
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QOpenGLFunctions>
-#include <QOpenGLShaderProgram>
 #include <QPainter>
 #include <QToolTip>
 #include <QWheelEvent>
 #include <cmath>
-
-#include "render/mesh_shaders.h"
 
 namespace meshqa::viewer {
 namespace {
@@ -19,14 +15,9 @@ namespace {
 constexpr int kSettleMs = 250;  // still camera for this long: back to full resolution
 int g_samples = -1;             // -1: the default surface format's
 
-std::unique_ptr<QOpenGLShaderProgram> make_program(const char* vertex, const char* fragment, QString& error) {
-  auto program = std::make_unique<QOpenGLShaderProgram>();
-  if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) ||
-      !program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) || !program->link()) {
-    error = QStringLiteral("shader: %1").arg(program->log());
-    return nullptr;
-  }
-  return program;
+RendererFactory& renderer_factory() {
+  static RendererFactory factory;
+  return factory;
 }
 
 QString vertex_face_text(const RenderData& data) {
@@ -67,12 +58,17 @@ MeshView::MeshView(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 MeshView::~MeshView() {
-  if (gl_ready_ && context()) {
+  if (!context()) return;
+  // The base class destroys the context after this object's members are gone.
+  disconnect(context(), nullptr, this, nullptr);
+  if (renderer_) {
     makeCurrent();
-    release_gl();
+    release_renderer();
     doneCurrent();
   }
 }
+
+void MeshView::set_renderer_factory(RendererFactory factory) { renderer_factory() = std::move(factory); }
 
 void MeshView::set_samples(int samples) { g_samples = samples; }
 
@@ -220,187 +216,27 @@ void MeshView::set_motion_budget(std::size_t triangles) {
 }
 
 void MeshView::initializeGL() {
-  if (!initializeOpenGLFunctions()) {
-    gl_error_ = QStringLiteral("OpenGL 3.3 core functions are not available in this context");
-    return;
-  }
-  mesh_program_ = make_program(kMeshVertexShader, kMeshFragmentShader, gl_error_);
-  if (!mesh_program_) return;
-  glGenTextures(1, &lut_texture_);
+  const RendererFactory& factory = renderer_factory();
+  renderer_ = factory ? factory() : make_gl_renderer();
+  gl_error_ = renderer_->initialise();
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
     makeCurrent();
-    release_gl();
+    release_renderer();
     doneCurrent();
   });
-  gl_ready_ = true;
-  geometry_dirty_ = true;
+  gl_ready_ = gl_error_.isEmpty();
+  geometry_dirty_ = data_ != nullptr;  // a new renderer holds nothing yet
   scalars_dirty_ = true;
-  lut_valid_ = false;
 }
 
-void MeshView::release_mesh(GpuMesh& gpu) {
-  const unsigned buffers[] = {gpu.positions, gpu.normals, gpu.scalars, gpu.indices};
-  for (unsigned b : buffers)
-    if (b) glDeleteBuffers(1, &b);
-  if (gpu.vao) glDeleteVertexArrays(1, &gpu.vao);
-  gpu = GpuMesh{};
-}
-
-void MeshView::release_uploaded(Uploaded& uploaded) {
-  release_mesh(uploaded.full);
-  for (GpuMesh& p : uploaded.proxies) release_mesh(p);
-  uploaded = Uploaded{};
-}
-
-void MeshView::release_gl() {
-  if (!gl_ready_) return;
-  release_uploaded(uploaded_);
-  release_uploaded(spare_);
-  if (lut_texture_) glDeleteTextures(1, &lut_texture_);
-  lut_texture_ = 0;
-  mesh_program_.reset();
+void MeshView::release_renderer() {
+  if (renderer_) renderer_->release();
+  renderer_.reset();
   gl_ready_ = false;
 }
 
-void MeshView::upload_mesh(GpuMesh& gpu, const RenderData& data) {
-  glGenVertexArrays(1, &gpu.vao);
-  glBindVertexArray(gpu.vao);
-  auto attribute = [this](unsigned& buffer, const std::vector<float>& values, unsigned location) {
-    glGenBuffers(1, &buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, buffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(values.size() * sizeof(float)), values.data(),
-                 GL_STATIC_DRAW);
-    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glEnableVertexAttribArray(location);
-  };
-  attribute(gpu.positions, data.positions, 0);
-  attribute(gpu.normals, data.normals, 1);
-  glGenBuffers(1, &gpu.indices);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.triangles.size() * sizeof(std::uint32_t)),
-               data.triangles.data(), GL_STATIC_DRAW);
-  gpu.index_count = static_cast<int>(data.triangles.size());
-  glBindVertexArray(0);
-}
-
-// The buffers of the geometry shown before stay as a spare: flip and blink swap
-// two meshes back and forth, and a million triangles take a third of a second
-// to upload on a software renderer.
-void MeshView::upload_geometry() {
-  if (data_ && data_ == spare_.data) {
-    std::swap(uploaded_, spare_);
-  } else {
-    release_uploaded(spare_);
-    spare_ = std::move(uploaded_);
-    uploaded_ = Uploaded{};
-    if (data_) {
-      uploaded_.data = data_;
-      ++meshes_uploaded_;
-      upload_mesh(uploaded_.full, *data_);
-      for (const RenderData* level = data_->proxy.get(); level; level = level->proxy.get()) {
-        uploaded_.proxies.emplace_back();
-        upload_mesh(uploaded_.proxies.back(), *level);
-      }
-    }
-  }
-  geometry_dirty_ = false;
-  scalars_dirty_ = true;
-}
-
-void MeshView::upload_scalars_to(GpuMesh& gpu, const std::vector<float>& values) {
-  if (!gpu.vao) return;
-  glBindVertexArray(gpu.vao);
-  if (!gpu.scalars) glGenBuffers(1, &gpu.scalars);
-  glBindBuffer(GL_ARRAY_BUFFER, gpu.scalars);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(values.size() * sizeof(float)), values.data(), GL_STATIC_DRAW);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glEnableVertexAttribArray(2);
-  gpu.has_scalars = true;
-  glBindVertexArray(0);
-}
-
-void MeshView::upload_scalars() {
-  scalars_dirty_ = false;
-  std::vector<GpuMesh*> all{&uploaded_.full};
-  for (GpuMesh& p : uploaded_.proxies) all.push_back(&p);
-  for (GpuMesh* gpu : all) {
-    if (!gpu->vao) continue;
-    glBindVertexArray(gpu->vao);
-    glDisableVertexAttribArray(2);
-    gpu->has_scalars = false;
-  }
-  glBindVertexArray(0);
-  // A field that does not match the mesh (another vertex count) is not drawn.
-  if (!field_ || !data_ || field_->gpu_values.size() != data_->vertex_count()) return;
-  upload_scalars_to(uploaded_.full, field_->gpu_values);
-  std::size_t index = 0;
-  std::vector<float> gathered;
-  for (const RenderData* level = data_->proxy.get(); level && index < uploaded_.proxies.size();
-       level = level->proxy.get()) {
-    gathered.clear();
-    gathered.reserve(level->source_vertex.size());
-    for (std::uint32_t v : level->source_vertex) gathered.push_back(field_->gpu_values[v]);
-    upload_scalars_to(uploaded_.proxies[index++], gathered);
-  }
-}
-
-// The vertical gradient as scissored clears, one per band of a few pixels: a clear
-// is a memory fill, several times cheaper for llvmpipe than shading every pixel.
-void MeshView::draw_background(const QSize& pixels) {
-  const QColor top(237, 240, 245), bottom(153, 163, 181);
-  const int w = pixels.width(), h = pixels.height();
-  constexpr int kBands = 48;
-  glEnable(GL_SCISSOR_TEST);
-  for (int b = 0; b < kBands; ++b) {
-    const int y0 = h * b / kBands, y1 = h * (b + 1) / kBands;
-    const float t = (b + 0.5f) / kBands;  // 0 at the bottom
-    glScissor(0, y0, w, y1 - y0);
-    glClearColor(static_cast<float>(bottom.redF() + t * (top.redF() - bottom.redF())),
-                 static_cast<float>(bottom.greenF() + t * (top.greenF() - bottom.greenF())),
-                 static_cast<float>(bottom.blueF() + t * (top.blueF() - bottom.blueF())), 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-  }
-  glDisable(GL_SCISSOR_TEST);
-}
-
-void MeshView::draw_mesh(const GpuMesh& gpu) {
-  const QMatrix4x4 modelview = camera_.view();
-  QOpenGLShaderProgram& p = *mesh_program_;
-  p.bind();
-  p.setUniformValue("u_mvp", mvp());
-  p.setUniformValue("u_modelview", modelview);
-  p.setUniformValue("u_flat", style_.shading == Shading::Flat);
-  p.setUniformValue("u_use_scalar", gpu.has_scalars);
-  p.setUniformValue("u_lighting", style_.lighting);
-  p.setUniformValue("u_reversed", style_.reversed);
-  p.setUniformValue("u_log", scale_.log);
-  p.setUniformValue("u_range", QVector2D(static_cast<float>(scale_.range.lo), static_cast<float>(scale_.range.hi)));
-  p.setUniformValue("u_material", QVector3D(material_.redF(), material_.greenF(), material_.blueF()));
-  p.setUniformValue("u_lut", 0);
-  p.setUniformValue("u_wire_pass", false);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, lut_texture_);
-  glBindVertexArray(gpu.vao);
-
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  const bool wire = style_.shading == Shading::Wireframe;
-  if (wire) {
-    // Push the surface back a little so the lines drawn over it win the depth test.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 1.0f);
-  }
-  glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
-  if (wire) {
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    p.setUniformValue("u_wire_pass", true);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  }
-  glBindVertexArray(0);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  p.release();
+bool MeshView::field_drawn() const {
+  return field_ && data_ && field_->gpu_values.size() == data_->vertex_count();
 }
 
 void MeshView::paintGL() {
@@ -412,55 +248,45 @@ void MeshView::paintGL() {
 // One frame into the bound framebuffer of that many pixels; the overlay is painted
 // on `overlay` in widget coordinates (its device pixel ratio scales it).
 void MeshView::render_frame(QPaintDevice* overlay, const QSize& pixels) {
-  glViewport(0, 0, pixels.width(), pixels.height());
-  // The legend's QPainter leaves its own state behind.
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_STENCIL_TEST);
-  glDisable(GL_BLEND);
-  glDisable(GL_CULL_FACE);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glClearColor(0.8f, 0.82f, 0.86f, 1.0f);
-  glClear(gl_ready_ ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (gl_ready_) {
-    if (geometry_dirty_) upload_geometry();
-    if (scalars_dirty_) upload_scalars();
-    if (!lut_valid_ || lut_loaded_ != style_.colormap) upload_lut();
-    draw_background(pixels);
-    const GpuMesh* gpu = level_to_draw();
-    if (gpu->vao) draw_mesh(*gpu);
+  if (renderer_) {
+    if (gl_ready_ && geometry_dirty_) {
+      renderer_->set_geometry(data_);
+      geometry_dirty_ = false;
+      scalars_dirty_ = true;  // the buffers swapped in may hold another field
+    }
+    if (gl_ready_ && scalars_dirty_) {
+      // A field that does not match the mesh (another vertex count) is not drawn.
+      renderer_->set_values(field_drawn() ? field_ : nullptr);
+      scalars_dirty_ = false;
+    }
+    Frame frame;
+    frame.pixels = pixels;
+    frame.mvp = mvp();
+    frame.modelview = camera_.view();
+    frame.style = style_;
+    frame.scale = scale_;
+    frame.material = material_;
+    frame.level = level_to_draw();
+    renderer_->draw(frame);
   }
   draw_overlay(overlay);
-}
-
-void MeshView::upload_lut() {
-  const std::vector<std::uint8_t> lut = colormap_rgba8(style_.colormap);
-  glBindTexture(GL_TEXTURE_2D, lut_texture_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kColormapSize, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, lut.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  lut_loaded_ = style_.colormap;
-  lut_valid_ = true;
 }
 
 // Full resolution when still; in motion the finest proxy level within the budget,
 // else the coarsest there is. Vertex clustering only lands near its target
 // triangle count, so a level up to a quarter over the budget still counts.
-const MeshView::GpuMesh* MeshView::level_to_draw() {
-  const GpuMesh* gpu = &uploaded_.full;
+int MeshView::level_to_draw() {
   drawn_triangles_ = data_ ? data_->triangle_count() : 0;
   drew_proxy_ = false;
-  if (!interacting_ || !data_) return gpu;
-  const RenderData* level = data_->proxy.get();
-  for (std::size_t i = 0; i < uploaded_.proxies.size() && level; ++i, level = level->proxy.get()) {
-    gpu = &uploaded_.proxies[i];
+  if (!interacting_ || !data_) return 0;
+  int index = 0;
+  for (const RenderData* level = data_->proxy.get(); level; level = level->proxy.get()) {
+    ++index;
     drawn_triangles_ = level->triangle_count();
     drew_proxy_ = true;
     if (drawn_triangles_ <= motion_budget_ + motion_budget_ / 4) break;
   }
-  return gpu;
+  return index;
 }
 
 void MeshView::draw_overlay(QPaintDevice* device) {
@@ -488,7 +314,7 @@ void MeshView::draw_overlay(QPaintDevice* device) {
   if (drew_proxy_) detail += tr(" · moving: %L1-triangle proxy").arg(drawn_triangles_);
   painter.drawText(box, Qt::AlignLeft | Qt::AlignBottom, detail);
   draw_marker(painter);
-  if (field_ && uploaded_.full.has_scalars)
+  if (field_drawn())
     draw_legend(painter, legend_rect(size()), *field_, scale_, style_.colormap, style_.reversed);
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// One 3D pane: an OpenGL 3.3 core-profile renderer (VAO, vertex buffers, shaders)
-// with flat, smooth and wireframe-over-shaded modes, per-vertex colour through a
-// colour-map texture, a trackball camera, and a legend painted over the frame.
+// One 3D pane: a mesh drawn flat, smooth or as wireframe over shading, coloured
+// per vertex through a colour map, a trackball camera, and a legend painted over
+// the frame. What the pane decides to draw goes through a MeshRenderer (OpenGL 3.3
+// core by default; see mesh_renderer.h).
 //
 // Frame cost does not grow with CPU work: buffers are uploaded once per mesh or
 // field, and while the camera moves a mesh that has a proxy (see lod_proxy.h) is
@@ -11,7 +12,6 @@
 
 #include <QColor>
 #include <QMatrix4x4>
-#include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
 #include <QTimer>
 #include <memory>
@@ -22,28 +22,16 @@
 #include "render/camera.h"
 #include "render/legend.h"
 #include "render/mesh_arrays.h"
+#include "render/mesh_renderer.h"
 #include "render/picking.h"
 
-class QOpenGLShaderProgram;
-
 namespace meshqa::viewer {
-
-enum class Shading { Flat, Smooth, Wireframe };
-constexpr Shading kShadings[] = {Shading::Flat, Shading::Smooth, Shading::Wireframe};
 
 // For the command line, menus and saved sessions: "flat", "smooth", "wireframe".
 const char* shading_key(Shading shading);
 std::optional<Shading> shading_from_key(const QString& key);
 
-struct ViewStyle {
-  Shading shading = Shading::Smooth;
-  bool lighting = true;
-  ColormapId colormap = ColormapId::Viridis;
-  bool reversed = false;
-  bool log_scale = false;  // colours by log10 of the value
-};
-
-class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+class MeshView : public QOpenGLWidget {
   Q_OBJECT
 
  public:
@@ -88,7 +76,7 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   std::size_t drawn_triangles() const { return drawn_triangles_; }
   int frames_drawn() const { return frames_drawn_; }
   // Meshes sent to the GPU so far (a flip back to the previous mesh sends none).
-  int meshes_uploaded() const { return meshes_uploaded_; }
+  int meshes_uploaded() const { return renderer_ ? renderer_->meshes_uploaded() : 0; }
 
   // A description of why OpenGL 3.3 core cannot be used here, or empty; the
   // renderer's name goes to *renderer when given.
@@ -101,6 +89,10 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   static int samples();
   // Empty while every frame rendered; otherwise what failed (shader, context).
   const QString& gl_error() const { return gl_error_; }
+  // What draws the panes created from now on (null: OpenGL 3.3 core).
+  static void set_renderer_factory(RendererFactory factory);
+  // True when the field is drawn: it has one value per vertex of the mesh.
+  bool field_drawn() const;
 
   // The matrix from mesh coordinates to normalised device coordinates, as drawn.
   QMatrix4x4 mvp() const;
@@ -133,41 +125,18 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void wheelEvent(QWheelEvent* event) override;
 
  private:
-  struct GpuMesh {
-    unsigned vao = 0;
-    unsigned positions = 0;
-    unsigned normals = 0;
-    unsigned scalars = 0;
-    unsigned indices = 0;
-    int index_count = 0;
-    bool has_scalars = false;
-  };
-  struct Uploaded {
-    std::shared_ptr<const RenderData> data;
-    GpuMesh full;
-    std::vector<GpuMesh> proxies;  // data->proxy, its proxy, ...
-  };
-
-  void upload_geometry();
-  void upload_scalars();
-  void upload_lut();
-  const GpuMesh* level_to_draw();
-  void upload_mesh(GpuMesh& gpu, const RenderData& data);
-  void upload_scalars_to(GpuMesh& gpu, const std::vector<float>& values);
-  void release_mesh(GpuMesh& gpu);
-  void release_uploaded(Uploaded& uploaded);
-  void release_gl();
-  void draw_background(const QSize& pixels);
-  void draw_mesh(const GpuMesh& gpu);
+  int level_to_draw();
+  void release_renderer();
   void draw_overlay(QPaintDevice* device);
   void render_frame(QPaintDevice* overlay, const QSize& pixels);
   void edited(bool interacting);
   void settle();
+  void update_scale();
+  void draw_marker(QPainter& painter);
 
   std::shared_ptr<const RenderData> data_;
   std::shared_ptr<const ScalarField> field_;
   QColor material_{180, 188, 204};
-  void update_scale();
   ValueRange range_;
   ShownScale scale_;
   ViewStyle style_;
@@ -179,18 +148,11 @@ class MeshView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   QString gl_error_;
   bool geometry_dirty_ = false;
   bool scalars_dirty_ = false;
-  std::unique_ptr<QOpenGLShaderProgram> mesh_program_;
-  unsigned lut_texture_ = 0;
-  ColormapId lut_loaded_ = ColormapId::Viridis;
-  bool lut_valid_ = false;
-  Uploaded uploaded_;  // what is drawn: data_ once geometry_dirty_ is false
-  Uploaded spare_;     // the geometry drawn before
+  std::unique_ptr<MeshRenderer> renderer_;
   std::size_t motion_budget_ = kProxyTriangles;
   std::size_t drawn_triangles_ = 0;
   int frames_drawn_ = 0;
-  int meshes_uploaded_ = 0;
 
-  void draw_marker(QPainter& painter);
   QPointF last_mouse_;
   QPointF press_position_;
   int marked_vertex_ = -1;
