@@ -423,6 +423,39 @@ class ViewerGui : public QObject {
     QVERIFY(!window_->metrics().status_text("msdm").contains("preview"));
   }
 
+  void a_released_slider_previews_at_once_and_its_metrics_do_not_wait() {
+    open_bunny();
+    wait_metrics();
+    SmoothingPanel& panel = window_->smoothing();
+    QVERIFY(panel.select_filter("laplacian"));
+    QSlider* slider = panel.slider();
+    slider->setSliderDown(true);  // held by the hand
+    slider->setValue(300);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->preview_current(), kLongWaitMs);
+    QVERIFY(window_->metrics().pair().moving);  // more values may come
+    slider->setValue(450);
+    QVERIFY(panel.request_pending());  // the next request slot
+    slider->setSliderDown(false);
+    // Let go: the preview of the value left is asked for at once.
+    QVERIFY(!panel.request_pending());
+    QVERIFY(window_->preview_pending());
+    QTRY_VERIFY_WITH_TIMEOUT(window_->preview_current(), kLongWaitMs);
+    QVERIFY(window_->metrics().pair().preview.contains("factor=0.45"));
+    QVERIFY(!window_->metrics().pair().moving);
+    QVERIFY(!window_->metrics().debouncing());  // its run started with the pair
+    wait_metrics();
+    QVERIFY(window_->metrics().status_text("msdm").contains("preview"));
+
+    // Letting go again at the value shown makes no new preview and runs nothing.
+    const MeshPtr shown = window_->preview_mesh();
+    slider->setSliderDown(true);
+    slider->setSliderDown(false);
+    QVERIFY(!window_->preview_pending());
+    QVERIFY(window_->preview_mesh() == shown);
+    QVERIFY(!window_->metrics().busy());
+    QCOMPARE(window_->jobs().running_count(), 0);
+  }
+
   void undo_and_redo_show_cached_values_without_a_job() {
     open_bunny();
     wait_metrics();  // the pair (v0, v0)

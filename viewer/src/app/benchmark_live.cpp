@@ -45,10 +45,12 @@ bool rows_done_for_preview(MainWindow& window, const MeshPtr& preview, bool chea
 Release drag_and_release(MainWindow& window, int from, int to, int timeout_ms) {
   QSlider* slider = window.smoothing().slider();
   MeshView* pane = window.compare().view(CompareView::DistortedPane);
+  slider->setSliderDown(true);  // held: the previews follow the hand
   for (int step = 0; step <= 30; ++step) {
     slider->setValue(from + (to - from) * step / 30);
     wait_until([] { return false; }, 16);
   }
+  slider->setSliderDown(false);  // let go, as a mouse release does
   Release r;
   QElapsedTimer clock;
   clock.start();

@@ -16,42 +16,71 @@ LivePreview::LivePreview(Document& document, JobRunner& jobs, SmoothingPanel& sm
           });
 }
 
-void LivePreview::request() {
+void LivePreview::request(bool released) {
   const auto filter = smoothing_.filter();
   const Model* model = document_.model(document_.active_model());
   if (!filter || !model) return;
-  if (job_) {
+  const Version& source = model->current_version();
+  const ParamValues params = resolve_parameters(filter->parameters(), source.mesh.get(), smoothing_.values());
+  if (released && settle_on(*filter, source.serial, params)) return;
+  if (job_ && released) {
+    // The hand has stopped: the running preview is of a value already left
+    // behind, and waiting for it would delay the one that stays.
+    jobs_.cancel(job_);
+    job_ = 0;
+  } else if (job_) {
     // One preview at a time. The running one is let finish rather than cancelled:
     // a slider that keeps moving would otherwise cancel every preview that takes
     // longer than the debounce, and nothing would show until the hand stops.
     again_ = true;
     return;
   }
-  if (const auto reason = unmet_requirement(filter->info(), *model->current_version().mesh)) {
+  again_ = false;
+  if (const auto reason = unmet_requirement(filter->info(), *source.mesh)) {
     smoothing_.set_status(
         tr("%1 does not apply to %2: %3")
             .arg(QString::fromStdString(filter->info().name), model->name, QString::fromStdString(*reason)));
     return;
   }
-  const Version& source = model->current_version();
   const MeshPtr input = source.mesh;
   const int serial = source.serial;
-  const auto values = smoothing_.values();
   const int generation = ++generation_;
+  running_ = {QString::fromStdString(filter->info().id), serial, params.all(), !smoothing_.dragging()};
   job_ = jobs_.start(
       tr("Preview: %1").arg(QString::fromStdString(filter->info().name)),
-      [this, filter, input, values, serial, generation](Progress& progress) {
-        const ParamValues params = resolve_parameters(filter->parameters(), input.get(), values);
+      [this, filter, input, params, serial, generation](Progress& progress) {
         auto made = std::make_shared<Shown>(Shown{
             filtered_version(*filter, input, params, progress, filter_label(*filter, params, input.get())), serial});
         return JobRunner::Continuation([this, made, generation] {
           if (generation != generation_) return;
           shown_ = std::move(*made);
           shown_.version.serial = document_.next_serial();
+          shown_.settled = running_.settled;
           Q_EMIT changed();
         });
       },
       true);
+}
+
+// A release at the value shown, or at the value being made, needs no new preview:
+// that one becomes the settled one.
+bool LivePreview::settle_on(const Filter& filter, int source_serial, const ParamValues& params) {
+  const QString id = QString::fromStdString(filter.info().id);
+  if (job_) {
+    if (again_ || running_.filter_id != id || running_.source_serial != source_serial ||
+        running_.params != params.all())
+      return false;
+    running_.settled = true;
+    return true;
+  }
+  const Version& v = shown_.version;
+  if (!v.mesh || v.filter_id != id || shown_.source_serial != source_serial || v.params != params.all())
+    return false;
+  if (!shown_.settled) {
+    shown_.settled = true;
+    Q_EMIT changed();
+  }
+  return true;
 }
 
 bool LivePreview::drop() {

@@ -26,8 +26,12 @@ class LivePreview : public QObject {
   const Version* version() const { return shown_.version.render ? &shown_.version : nullptr; }
   bool pending() const { return job_ != 0; }
 
-  // Makes a preview of the slider's values (after the one running, if any).
-  void request();
+  // Makes a preview of the slider's values: after the one running, if any, while
+  // the slider moves; at once, cancelling that one, once it is `released`.
+  void request(bool released = false);
+  // True when the preview shown is of a value the slider was let go at (or set
+  // without a drag): no newer value is on its way.
+  bool settled() const { return shown_.settled; }
   // Forgets the preview (and cancels the one being made); true if one was shown.
   bool drop();
   // Makes the preview a version when it matches the slider and the model; false
@@ -41,15 +45,24 @@ class LivePreview : public QObject {
 
  private:
   void job_finished(int id, JobOutcome outcome, const QString& message, double seconds);
+  bool settle_on(const Filter& filter, int source_serial, const ParamValues& params);
 
   struct Shown {
     Version version;
     int source_serial = 0;  // of the version it was made from
+    bool settled = false;
   };
   Document& document_;
   JobRunner& jobs_;
   SmoothingPanel& smoothing_;
   Shown shown_;
+  struct Running {  // what the preview job makes
+    QString filter_id;
+    int source_serial = 0;
+    std::map<std::string, ParamValue> params;
+    bool settled = false;
+  };
+  Running running_;
   int job_ = 0;
   bool again_ = false;
   int generation_ = 0;

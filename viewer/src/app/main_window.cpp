@@ -245,6 +245,7 @@ ComparedPair MainWindow::compared_pair() const {
     const QString file = model ? QFileInfo(model->path).fileName() : QString();
     pair.labels.distorted = tr("%1, preview %2").arg(file, preview->label).toStdString();
     pair.preview = preview->label;
+    pair.moving = !preview_->settled();
   } else if (const Version* dist = document_.resolve(Role::Distorted)) {
     pair.distorted = dist->mesh;
     pair.distorted_serial = dist->serial;
@@ -255,7 +256,10 @@ ComparedPair MainWindow::compared_pair() const {
 
 bool MainWindow::update_pair() {
   ComparedPair pair = compared_pair();
-  if (pair.same_as(metrics_->pair())) return false;
+  if (pair.same_as(metrics_->pair())) {
+    metrics_->set_pair(std::move(pair));  // may say the slider has stopped
+    return false;
+  }
   panes_->forget_fields();
   // The panel's refresh selects the metric anew (mapSelected → show_map), which
   // updates the panes and the actions.
@@ -298,7 +302,7 @@ void MainWindow::discard_preview() {
 void MainWindow::preview_changed() {
   if (!update_pair()) update_panes();
   // More previews are likely to follow while the slider moves.
-  if (preview_->version()) compare_->view(CompareView::DistortedPane)->show_transient();
+  if (preview_->version() && !preview_->settled()) compare_->view(CompareView::DistortedPane)->show_transient();
 }
 
 void MainWindow::apply_smoothing() {

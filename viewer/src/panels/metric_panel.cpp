@@ -251,7 +251,14 @@ ResultKey MetricPanel::key_of(const Row& row) const {
 }
 
 void MetricPanel::set_pair(ComparedPair pair) {
-  if (pair.same_as(pair_)) return;
+  if (pair.same_as(pair_)) {
+    if (pair_.moving && !pair.moving && debounce_->isActive()) {
+      debounce_->stop();
+      start_refresh_job();
+    }
+    pair_.moving = pair.moving;
+    return;
+  }
   pair_ = std::move(pair);
   refresh();
 }
@@ -283,7 +290,7 @@ void MetricPanel::refresh(bool everything) {
   fill_maps();
   Q_EMIT mapSelected(selected_metric_, selected_map_);
   update_summary();
-  if (missing && !pair_.preview.isEmpty())
+  if (missing && pair_.moving)
     debounce_->start();  // the slider is likely to move again
   else if (missing)
     start_refresh_job();
@@ -447,6 +454,8 @@ const std::map<std::string, ParamValue>& MetricPanel::overrides(const std::strin
   const int i = row_of(id);
   return i < 0 ? none : rows_[static_cast<std::size_t>(i)].overrides;
 }
+
+bool MetricPanel::debouncing() const { return debounce_->isActive(); }
 
 bool MetricPanel::busy() const {
   for (const Row& row : rows_)

@@ -48,6 +48,9 @@ struct ComparedPair {
   int distorted_serial = 0;
   PairLabels labels;
   QString preview;  // "laplacian factor=0.42 iterations=10" while the distorted side is a preview
+  // A preview the slider is still moving through: its metrics wait for the debounce,
+  // as another is likely to replace it. Not part of what is compared.
+  bool moving = false;
   bool same_as(const ComparedPair& o) const;
 };
 
@@ -58,8 +61,9 @@ class MetricPanel : public QWidget {
   MetricPanel(const PluginRegistry& registry, JobRunner& jobs, ResultCache& cache, QWidget* parent = nullptr);
 
   // Shows this pair: cached outcomes at once, the rest computed in the background
-  // (after the debounce for a preview). A run for the previous pair is cancelled.
-  // Null meshes clear the table. The same pair again changes nothing.
+  // (after the debounce for a moving preview). A run for the previous pair is
+  // cancelled. Null meshes clear the table. The same pair again changes nothing,
+  // except that a pair that stopped moving starts its run without more waiting.
   void set_pair(ComparedPair pair);
   const ComparedPair& pair() const { return pair_; }
   // Runs one metric now (a foreground job: progress bar, Cancel) with these
@@ -79,6 +83,8 @@ class MetricPanel : public QWidget {
   bool from_cache(const std::string& id) const;
   // True while any row is waiting or running.
   bool busy() const;
+  // True while a moving preview's run waits for the slider to rest a moment.
+  bool debouncing() const;
 
   // Selects a metric's row (and one of its maps, by default the one on the
   // distorted mesh).

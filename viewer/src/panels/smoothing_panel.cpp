@@ -130,11 +130,17 @@ void SmoothingPanel::connect_controls() {
   debounce_.setSingleShot(true);
   debounce_.setInterval(kDebounceMs);
   connect(&debounce_, &QTimer::timeout, this, [this] {
-    if (live_preview()) Q_EMIT previewRequested();
+    if (live_preview()) Q_EMIT previewRequested(false);
   });
   connect(slider_, &QSlider::valueChanged, this, [this] {
     show_strength();
     changed();
+  });
+  // The hand has stopped: the value it left is the one to show, without waiting
+  // for the next request slot.
+  connect(slider_, &QSlider::sliderReleased, this, [this] {
+    debounce_.stop();
+    if (live_preview()) Q_EMIT previewRequested(true);
   });
   connect(chooser_, &QComboBox::currentIndexChanged, this, [this] {
     rebuild_form();
@@ -214,6 +220,8 @@ std::map<std::string, ParamValue> SmoothingPanel::values() const {
 }
 
 bool SmoothingPanel::live_preview() const { return live_->isChecked(); }
+
+bool SmoothingPanel::dragging() const { return slider_->isSliderDown(); }
 
 void SmoothingPanel::set_status(const QString& text) { status_->setText(text); }
 

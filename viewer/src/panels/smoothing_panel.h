@@ -2,7 +2,7 @@
 // Interactive smoothing: a strength slider (0–1) over any smoothing filter of the
 // registry, with the filter's other parameters (iterations, preserve boundaries,
 // ...) generated from its declaration. Moving a control asks for a live preview
-// at most every 120 ms; Apply turns the result into a new version.
+// at most every 120 ms, and at once when the slider is let go; Apply turns the result into a new version.
 //
 // A smoothing filter is one whose name or id says "smooth"; its strength is its
 // first real parameter with a finite range, which the slider spans.
@@ -56,11 +56,15 @@ class SmoothingPanel : public QWidget {
   int debounce_ms() const { return debounce_.interval(); }
   // True while a slider change waits for its preview request.
   bool request_pending() const { return debounce_.isActive(); }
+  // True while the hand holds the slider: more values are coming.
+  bool dragging() const;
   // Shows how the last preview went ("preview: 12 ms").
   void set_status(const QString& text);
 
  Q_SIGNALS:
-  void previewRequested();
+  // `released`: the slider was let go, so this value is the one to keep; a
+  // preview of an older value still being made is of no more use.
+  void previewRequested(bool released);
   void applyRequested();
   void discardRequested();
 
