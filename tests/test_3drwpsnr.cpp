@@ -100,6 +100,31 @@ TEST(Rwpsnr, SampledVarianceAgreesWithExactWithinItsStandardError) {
   EXPECT_LT(sampled.variance_stderr, 0.01 * exact.variance);
 }
 
+// The sampled 3DrwPSNR states its own error in dB: the delta-method value of the
+// variance's standard error, and the exact value lies within a few of it.
+TEST(Rwpsnr, SampledPsnrStatesItsErrorInDecibels) {
+  const Mesh reference = test::data_mesh("armadillo.off");
+  const Mesh distorted = test::data_mesh("armadillo_lap_f0.3_i10.off");
+  Progress progress;
+  RwpsnrParams exact_params;
+  exact_params.exact_limit = 1 << 20;
+  const RwpsnrResult exact = compute_3drwpsnr(reference, distorted, exact_params, progress);
+  RwpsnrParams sampled_params;
+  sampled_params.exact_limit = 1000;
+  sampled_params.sample_pairs = 200000;
+  const RwpsnrResult sampled = compute_3drwpsnr(reference, distorted, sampled_params, progress);
+  EXPECT_FALSE(exact.variance_estimated);
+  EXPECT_EQ(exact.psnr_stderr_db, 0.0);
+  ASSERT_TRUE(sampled.variance_estimated);
+  EXPECT_NEAR(sampled.psnr_stderr_db, 20 * sampled.variance_stderr / (std::log(10.0) * (1 + sampled.variance)),
+              1e-12 * sampled.psnr_stderr_db);
+  EXPECT_GT(sampled.psnr_stderr_db, 0.0);
+  EXPECT_LT(sampled.psnr_stderr_db, 0.5);
+  EXPECT_NEAR(sampled.psnr_db, exact.psnr_db, 4 * sampled.psnr_stderr_db);
+  // The armadillo (26,002 vertices) is under the default limit: exact by default.
+  EXPECT_FALSE(compute_3drwpsnr(reference, distorted, {}, progress).variance_estimated);
+}
+
 TEST(Rwpsnr, ExactPairwiseStatisticsMatchBruteForce) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Plugin module: the seed paper's 3DrwPSNR as the `3drwpsnr` metric.
+#include <cstdio>
 #include <limits>
 
 #include "meshqa/sdk.h"
@@ -22,7 +23,7 @@ formula is ambiguous; --variant picks the reading:
                    (exact, through the convex hull); raw coordinates. Pairwise statistics are
                    exact up to --exact-limit vertices and above that estimated from --pairs
                    random pairs (seeded by --seed); the output says which, with the standard
-                   error of the estimate.
+                   error of the estimate and what it makes of 3DrwPSNR in dB.
   elementwise      the MATLAB-style reading (X-Y)./(X+Y) per coordinate (3M samples), with the
                    variance of each axis of the distorted coordinates; same dx_max. It explodes
                    where a coordinate changes sign or crosses zero: use with care.
@@ -58,11 +59,17 @@ MetricResult rwpsnr(const Mesh& reference, const Mesh& distorted, const RwpsnrPa
   out.add("variance", r.variance, "", "var(y) as the variant defines it");
   out.add("dx_max", r.dx_max, "", "maximum distance within the reference, as the variant defines it");
   out.add("variance_stderr", r.variance_stderr, "", "standard error of the estimated variance (0 if exact)");
+  out.add("3drwpsnr_stderr", r.psnr_stderr_db, "dB", "standard error of 3drwpsnr from the estimated variance (0 if exact)");
   out.add("pairs", static_cast<double>(r.pairs_used), "", "vertex pairs behind the variance");
   out.notes.push_back(std::string("variant: ") + variant_name(p.variant));
-  if (r.variance_estimated)
+  if (r.variance_estimated) {
+    char error[32];
+    std::snprintf(error, sizeof error, "%.2g", r.psnr_stderr_db);
     out.notes.push_back("variance estimated from " + std::to_string(r.pairs_used) + " random pairs (seed " +
-                        std::to_string(p.seed) + ")");
+                        std::to_string(p.seed) + "): 3drwpsnr within ±" + error +
+                        " dB (one standard error); --exact-limit " + std::to_string(r.per_vertex.size()) +
+                        " computes it exactly");
+  }
   if (r.mse == 0) out.notes.push_back("identical vertex positions: 3DrwMSE = 0, 3DrwPSNR = +inf");
   out.maps.push_back({"weighted_relative_error", MapDomain::Distorted, std::move(r.per_vertex), ""});
   return out;

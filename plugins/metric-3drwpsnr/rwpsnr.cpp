@@ -14,6 +14,7 @@
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
 #include "meshqa/result.h"
+#include "pairwise_kernel.h"
 
 namespace meshqa {
 namespace {
@@ -36,17 +37,6 @@ Points vertex_points(const Mesh& mesh) {
 
 // Σ_j ‖p_i − p_j‖ for j > i, with the coordinates in separate arrays so the loop
 // streams through memory; four partial sums shorten the dependency chain.
-double row_distance_sum(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z,
-                        std::size_t i) {
-  const std::size_t n = x.size();
-  double s[4] = {0, 0, 0, 0};
-  std::size_t j = i + 1;
-  for (; j + 4 <= n; j += 4)
-    for (int k = 0; k < 4; ++k) s[k] += norm(x[j + k] - x[i], y[j + k] - y[i], z[j + k] - z[i]);
-  for (; j < n; ++j) s[0] += norm(x[j] - x[i], y[j] - y[i], z[j] - z[i]);
-  return (s[0] + s[1]) + (s[2] + s[3]);
-}
-
 // Sum of values in a fixed order with compensation, so parallel runs agree exactly.
 double compensated_sum(const std::vector<double>& values) {
   double sum = 0, carry = 0;
@@ -70,7 +60,7 @@ double exact_mean_distance(const Points& points, Progress& progress) {
   std::vector<double> row_sums(n, 0.0);
   WorkCounter counter(progress, n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const tbb::blocked_range<std::size_t>& rows) {
-    for (std::size_t i = rows.begin(); i != rows.end(); ++i) row_sums[i] = row_distance_sum(x, y, z, i);
+    for (std::size_t i = rows.begin(); i != rows.end(); ++i) row_sums[i] = row_distance_sum(x.data(), y.data(), z.data(), n, i);
     counter.add(rows.size());
   });
   const double pairs = 0.5 * static_cast<double>(n) * static_cast<double>(n - 1);
@@ -177,6 +167,9 @@ RwpsnrResult paper_variant(const Points& x, const Points& y, const RwpsnrParams&
   r.pairs_used = stats.pairs;
   progress.set_stage("diameter of the reference", 0.9, 1.0);
   r.dx_max = point_set_diameter(x);
+  // Every term is divided by 1 + var, so 3DrwPSNR = const + 20 log10(1 + var): an
+  // error σ in var is 20 σ / (ln 10 (1 + var)) dB (delta method).
+  r.psnr_stderr_db = 20.0 * r.variance_stderr / (std::log(10.0) * (1.0 + r.variance));
   r.per_vertex.resize(x.size());
   for (std::size_t j = 0; j < x.size(); ++j) {
     const auto& a = x[j];

@@ -33,8 +33,9 @@ enum class RwpsnrVariant {
 struct RwpsnrParams {
   RwpsnrVariant variant = RwpsnrVariant::Paper;
   // Pairwise statistics (Paper) are exact up to this many vertices (O(M²) work),
-  // and estimated from random pairs above it.
-  std::int64_t exact_limit = 20000;
+  // and estimated from random pairs above it. The exact sum takes about 0.9 s at
+  // 80,000 vertices on 2 cores with AVX2 (1.5 s at 104k; meshqa metric, whole process).
+  std::int64_t exact_limit = 80000;
   std::int64_t sample_pairs = 4000000;
   std::uint64_t seed = 1;
 };
@@ -46,6 +47,7 @@ struct RwpsnrResult {
   double dx_max = 0;
   bool variance_estimated = false;
   double variance_stderr = 0;      // standard error of the estimate (0 when exact)
+  double psnr_stderr_db = 0;       // what that error makes of psnr_db (0 when exact)
   std::uint64_t pairs_used = 0;    // pairs behind the variance (Paper)
   std::vector<double> per_vertex;  // weighted relative error of each vertex
 };
