@@ -50,6 +50,7 @@ int whole_number(const Arguments& args, const char* option, int fallback) {
 int run_bench(PluginRegistry& registry, const Arguments& args) {
   const int subdivisions = whole_number(args, "subdivide", 0);
   const int repeat = std::max(1, whole_number(args, "repeat", 1));
+  if (args.flag("load")) return run_load_bench(args.positionals, args.value("repeat") ? repeat : 5);
 
   Mesh reference = load_mesh(args, args.positionals[0]);
   if (subdivisions > 0)

@@ -35,6 +35,8 @@ int run_sweep_command(PluginRegistry& registry, const Arguments& args);
 int run_merge(const Arguments& args);
 int run_correlate(const Arguments& args);
 int run_bench(PluginRegistry& registry, const Arguments& args);
+// Times reading each file, stage by stage, beside CGAL's reader (median of `repeat`).
+int run_load_bench(const std::vector<std::string>& files, int repeat);
 int run_plot_tool(const Arguments& args);
 
 }  // namespace meshqa::cli

@@ -2,6 +2,7 @@
 // From a file to a polygon soup to a Surface_mesh, with every check that a reader
 // does not already make, and the outer API that turns any failure into FileError.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -93,7 +94,12 @@ std::string refusal_reason(const Mesh& mesh, const std::vector<Vertex>& corners)
 struct Built {
   Mesh mesh;
   std::string problem;  // empty when the mesh is sound
+  double check_seconds = 0;
 };
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 Built try_build(const PolygonSoup& soup) {
   const std::size_t vertices = soup.vertex_count();
@@ -117,9 +123,11 @@ Built try_build(const PolygonSoup& soup) {
     }
   }
 
+  const auto check_start = std::chrono::steady_clock::now();
   std::size_t first = 0;
   if (detail::count_non_manifold_vertices(mesh, &first) > 0)
     built.problem = "vertex " + std::to_string(first) + " is a non-manifold vertex (its faces do not form one fan)";
+  built.check_seconds = seconds_since(check_start);
   return built;
 }
 
@@ -133,7 +141,7 @@ Mesh point_set(const PolygonSoup& soup) {
 
 // From a checked soup to the mesh the options ask for: as it is when it is clean,
 // repaired (and reported) when not, refused when strict.
-Mesh build_mesh(PolygonSoup soup, const fs::path& file, const ReadOptions& options) {
+Mesh build_soup(PolygonSoup soup, const fs::path& file, const ReadOptions& options, double& check_seconds) {
   LoadReport local;
   LoadReport& report = options.report ? *options.report : local;
   report = {};
@@ -147,6 +155,7 @@ Mesh build_mesh(PolygonSoup soup, const fs::path& file, const ReadOptions& optio
   if (options.strict) {
     if (auto problem = face_problem(soup, options.require_triangles)) detail::fail(file, *problem);
     Built built = try_build(soup);
+    check_seconds = built.check_seconds;
     if (!built.problem.empty()) detail::fail(file, built.problem);
     return std::move(built.mesh);
   }
@@ -156,12 +165,26 @@ Mesh build_mesh(PolygonSoup soup, const fs::path& file, const ReadOptions& optio
   if (!faces_sound || !built.problem.empty()) {
     detail::repair_soup(soup, report);
     if (soup.face_count() == 0) detail::fail(file, "no faces left after dropping the degenerate ones");
+    check_seconds += built.check_seconds;
     built = try_build(soup);
     if (!built.problem.empty()) detail::fail(file, "cannot be repaired: " + built.problem);
   }
+  check_seconds += built.check_seconds;
   if (options.require_triangles && !detail::triangulate(built.mesh, report))
     detail::fail(file, "a polygon cannot be triangulated");
   return std::move(built.mesh);
+}
+
+// The soup into the mesh, timed when the options ask.
+Mesh build_mesh(PolygonSoup soup, const fs::path& file, const ReadOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  double check_seconds = 0;
+  Mesh mesh = build_soup(std::move(soup), file, options, check_seconds);
+  if (options.timings) {
+    options.timings->check = check_seconds;
+    options.timings->build = seconds_since(start) - check_seconds;
+  }
+  return mesh;
 }
 
 PolygonSoup read_soup(std::string_view data, const fs::path& file) {
@@ -226,14 +249,30 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const fs::path& file, const ReadOpt
 }
 
 Mesh read_mesh(const fs::path& file, const ReadOptions& options) {
-  return guarded(file, [&] { return build_mesh(read_soup(detail::read_whole_file(file), file), file, options); });
+  return guarded(file, [&] {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string bytes = detail::read_whole_file(file);
+    const auto read = std::chrono::steady_clock::now();
+    PolygonSoup soup = read_soup(bytes, file);
+    if (options.timings) {
+      options.timings->read = std::chrono::duration<double>(read - start).count();
+      options.timings->parse = seconds_since(read);
+    }
+    return build_mesh(std::move(soup), file, options);
+  });
 }
 
 Mesh read_mesh_from_memory(std::string_view bytes, const fs::path& name, const ReadOptions& options) {
   return guarded(name, [&] {
     if (bytes.empty()) detail::fail(name, "empty file");
     detail::check_start(bytes.substr(0, detail::kHeadBytes), bytes.size(), name);
-    return build_mesh(read_soup(bytes, name), name, options);
+    const auto start = std::chrono::steady_clock::now();
+    PolygonSoup soup = read_soup(bytes, name);
+    if (options.timings) {
+      options.timings->read = 0;
+      options.timings->parse = seconds_since(start);
+    }
+    return build_mesh(std::move(soup), name, options);
   });
 }
 

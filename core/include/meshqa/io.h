@@ -57,6 +57,15 @@ struct LoadReport {
   MESHQA_CORE_EXPORT void add(const std::string& kind, std::size_t count);
 };
 
+// Where the time of one read went, in seconds; for benchmarks.
+struct LoadTimings {
+  double read = 0;    // the file into memory
+  double parse = 0;   // the bytes into a soup, with its syntax, count, index and finiteness checks
+  double build = 0;   // the soup into a Surface_mesh (add_face), repairs included
+  double check = 0;   // the non-manifold vertex check of the built mesh
+  double total() const { return read + parse + build + check; }
+};
+
 struct ReadOptions {
   // Hand on triangles only: polygons with more corners are triangulated (reported
   // as a repair), or refused when strict.
@@ -68,6 +77,8 @@ struct ReadOptions {
   bool allow_point_set = true;
   // Where to say what was repaired; may be null.
   LoadReport* report = nullptr;
+  // Where to say how long each stage took; may be null.
+  LoadTimings* timings = nullptr;
 };
 
 // Reads and validates a mesh file. Checks, each with its own message: the file is
