@@ -87,6 +87,11 @@ add_test(NAME bench_msdm2_script
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/bench-msdm2.py" --runs 1
     --build "${PROJECT_BINARY_DIR}" --meshqa "$<TARGET_FILE:meshqa>")
 set_tests_properties(bench_msdm2_script PROPERTIES TIMEOUT 300)
+# Beside MeshLab where meshlabserver is installed, with its recorded figures where not.
+add_test(NAME bench_peers_script
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/bench-peers.py" --runs 1 --samples 20000
+    --build "${PROJECT_BINARY_DIR}" --meshqa "$<TARGET_FILE:meshqa>")
+set_tests_properties(bench_peers_script PROPERTIES TIMEOUT 300)
 
 # Metric values computed independently with numpy from the papers' formulas and
 # the documented definitions, against the CLI's.
