@@ -6,6 +6,7 @@
 #include <CGAL/AABB_tree.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <array>
@@ -19,6 +20,7 @@
 #include "meshqa/mesh_check.h"
 #include "meshqa/parallel.h"
 #include "meshqa/progress.h"
+#include "nearest_first.h"
 #include "plain_points.h"
 
 namespace meshqa {
@@ -30,9 +32,11 @@ namespace {
 // nearly every sample exactly on a face (ties at distance 0), and one vertex at
 // 1e38 makes every interval useless, and each took minutes on the 1,197-vertex hand
 // instead of a second. A tie only decides which of the closest faces is returned;
-// the distance is the same.
+// the distance is the same. Each primitive keeps its triangle: a query reads it
+// from the tree's own array instead of through the mesh's halfedges (a tenth of
+// the time, for 72 bytes per face).
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, PlainPointMap, CGAL::Tag_true /* one mesh */,
-                                                           CGAL::Tag_false /* no cached triangle */>;
+                                                           CGAL::Tag_true /* cached triangle */>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<PlainKernel, Primitive>>;
 
 // Face samples are measured in chunks of this size: small enough to bound memory
@@ -72,8 +76,25 @@ struct Hit {
 
 Hit closest(const Tree& tree, const Point& p) {
   const PlainPoint query = plain_point(p);
-  const auto [q, face] = tree.closest_point_and_primitive(query);
+  const auto [q, face] = closest_point_nearest_first(tree, query);
   return {std::sqrt(CGAL::squared_distance(query, q)), face};
+}
+
+// The same, starting from a target face known to be near (a neighbour's answer).
+Hit closest_near(const Tree& tree, const Mesh& target, const Point& p, Face near) {
+  const PlainPoint query = plain_point(p);
+  const Tree::Point_and_primitive_id hint(plain_point(target.point(target.target(target.halfedge(near)))), near);
+  const auto [q, face] = closest_point_nearest_first(tree, query, hint);
+  return {std::sqrt(CGAL::squared_distance(query, q)), face};
+}
+
+// The distance from a hint: the previous answer of a nearby query. Face samples
+// come face by face, so consecutive ones are close, and the k-d tree search for a
+// hint is saved.
+double closest_distance(const Tree& tree, const Point& p, Tree::Point_and_primitive_id& hint) {
+  const PlainPoint query = plain_point(p);
+  hint = closest_point_nearest_first(tree, query, hint);
+  return std::sqrt(CGAL::squared_distance(query, hint.first));
 }
 
 std::array<Point, 3> corners(const Mesh& mesh, Face f) {
@@ -143,8 +164,13 @@ Sampled sample(const Mesh& mesh, const Tree& target, const SurfaceDistanceParams
   std::vector<double> d;
   auto flush = [&] {
     d.resize(chunk.size());
-    for_each_index(chunk.size(), params.parallel, counter,
-                   [&](std::size_t i) { d[i] = closest(target, chunk[i]).distance; });
+    meshqa::for_each_block(
+        chunk.size(), params.parallel, counter,
+        [&](std::size_t begin, std::size_t end) {
+          auto hint = closest_point_nearest_first(target, plain_point(chunk[begin]));
+          for (std::size_t i = begin; i < end; ++i) d[i] = closest_distance(target, chunk[i], hint);
+        },
+        kGrain);
     for (double x : d) out.acc.add_face(x);
     chunk.clear();
   };
@@ -202,9 +228,8 @@ double lipschitz_bound(const Piece& piece, const Point& from, double distance) {
 
 double convexity_bound(const Piece& piece, Face f, const Mesh& target) {
   const auto [a, b, c] = corners(target, f);
-  const Kernel::Triangle_3 triangle(a, b, c);
-  double worst = 0;
-  for (const Point& p : piece.p) worst = std::max(worst, CGAL::squared_distance(p, triangle));
+  double worst = 0, on[3];
+  for (const Point& p : piece.p) worst = std::max(worst, closest_on_triangle(p, a, b, c, on));
   return std::sqrt(worst);
 }
 
@@ -305,7 +330,7 @@ class MaxRefiner {
       bound[i] = corner_bound(piece, target_mesh_);
       if (bound[i] <= settled) return;
       const Point g = CGAL::centroid(piece.p[0], piece.p[1], piece.p[2]);
-      const Hit hit = closest(target_, g);
+      const Hit hit = closest_near(target_, target_mesh_, g, piece.hit[0].face);
       at_g[i] = hit.distance;
       bound[i] =
           std::min({bound[i], lipschitz_bound(piece, g, hit.distance), convexity_bound(piece, hit.face, target_mesh_)});
@@ -345,7 +370,7 @@ class MaxRefiner {
       const auto& p = pieces[i].piece.p;
       for (std::size_t k = 0; k < 3; ++k) {
         mid[i][k] = CGAL::midpoint(p[k], p[(k + 1) % 3]);
-        mid_hit[i][k] = closest(target_, mid[i][k]);
+        mid_hit[i][k] = closest_near(target_, target_mesh_, mid[i][k], pieces[i].piece.hit[k].face);
       }
     });
     std::vector<Piece> children;
@@ -419,12 +444,14 @@ DistanceStats symmetric_stats(const Direction& a, const Direction& b) {
   return stats_of(both, m);
 }
 
-// Built and accelerated up front: both are otherwise done lazily by the first
-// query, which would serialise the parallel loop behind a lock.
+// Built up front: it is otherwise built lazily by the first query, which would
+// serialise the parallel loop behind a lock. The queries go nearest box first
+// (nearest_first.h) and need no k-d tree for a hint: building one took as long as
+// the tree itself and saved nothing.
 void prepare(Tree& tree, const Mesh& mesh) {
   tree.insert(faces(mesh).first, faces(mesh).second, mesh, PlainPointMap{&mesh});
   tree.build();
-  tree.accelerate_distance_queries();
+  tree.do_not_accelerate_distance_queries();
 }
 
 double relative(double value, double diagonal) { return diagonal > 0 ? value / diagonal : 0.0; }
@@ -477,8 +504,7 @@ SurfaceDistance surface_distance(const Mesh& reference, const Mesh& distorted, c
   out.bbox_diagonal = bbox_diagonal(reference);
   progress.set_stage("building search trees", 0.0, 0.05);
   Tree reference_tree, distorted_tree;
-  prepare(reference_tree, reference);
-  prepare(distorted_tree, distorted);
+  tbb::parallel_invoke([&] { prepare(reference_tree, reference); }, [&] { prepare(distorted_tree, distorted); });
 
   progress.set_stage("reference to distorted", 0.05, 0.525);
   const Direction forward =
