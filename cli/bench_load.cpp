@@ -36,7 +36,8 @@ struct Runs {
 
 int run_load_bench(const std::vector<std::string>& files, int repeat) {
   std::vector<std::vector<std::string>> rows = {{"file", "vertices", "faces", "read ms", "parse ms", "build ms",
-                                                 "check ms", "meshqa ms", "CGAL read_polygon_mesh ms", "CGAL / meshqa"}};
+                                                 "check ms", "meshqa ms", "CGAL read_polygon_mesh ms",
+                                                 "CGAL / meshqa"}};
   for (const std::string& file : files) {
     Runs runs;
     std::size_t vertices = 0, faces = 0;

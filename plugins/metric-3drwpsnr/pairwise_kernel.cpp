@@ -63,8 +63,8 @@ double row_sum_sse2(const double* x, const double* y, const double* z, std::size
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
-__attribute__((target("avx2"))) double row_sum_avx2(const double* x, const double* y, const double* z,
-                                                     std::size_t n, std::size_t i) {
+__attribute__((target("avx2"))) double row_sum_avx2(const double* x, const double* y, const double* z, std::size_t n,
+                                                    std::size_t i) {
   const __m256d xi = _mm256_set1_pd(x[i]), yi = _mm256_set1_pd(y[i]), zi = _mm256_set1_pd(z[i]);
   __m256d sum = _mm256_setzero_pd();
   std::size_t j = i + 1;

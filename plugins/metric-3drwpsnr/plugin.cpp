@@ -59,7 +59,8 @@ MetricResult rwpsnr(const Mesh& reference, const Mesh& distorted, const RwpsnrPa
   out.add("variance", r.variance, "", "var(y) as the variant defines it");
   out.add("dx_max", r.dx_max, "", "maximum distance within the reference, as the variant defines it");
   out.add("variance_stderr", r.variance_stderr, "", "standard error of the estimated variance (0 if exact)");
-  out.add("3drwpsnr_stderr", r.psnr_stderr_db, "dB", "standard error of 3drwpsnr from the estimated variance (0 if exact)");
+  out.add("3drwpsnr_stderr", r.psnr_stderr_db, "dB",
+          "standard error of 3drwpsnr from the estimated variance (0 if exact)");
   out.add("pairs", static_cast<double>(r.pairs_used), "", "vertex pairs behind the variance");
   out.notes.push_back(std::string("variant: ") + variant_name(p.variant));
   if (r.variance_estimated) {

@@ -60,7 +60,8 @@ double exact_mean_distance(const Points& points, Progress& progress) {
   std::vector<double> row_sums(n, 0.0);
   WorkCounter counter(progress, n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const tbb::blocked_range<std::size_t>& rows) {
-    for (std::size_t i = rows.begin(); i != rows.end(); ++i) row_sums[i] = row_distance_sum(x.data(), y.data(), z.data(), n, i);
+    for (std::size_t i = rows.begin(); i != rows.end(); ++i)
+      row_sums[i] = row_distance_sum(x.data(), y.data(), z.data(), n, i);
     counter.add(rows.size());
   });
   const double pairs = 0.5 * static_cast<double>(n) * static_cast<double>(n - 1);

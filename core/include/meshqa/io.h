@@ -59,10 +59,10 @@ struct LoadReport {
 
 // Where the time of one read went, in seconds; for benchmarks.
 struct LoadTimings {
-  double read = 0;    // the file into memory
-  double parse = 0;   // the bytes into a soup, with its syntax, count, index and finiteness checks
-  double build = 0;   // the soup into a Surface_mesh (add_face), repairs included
-  double check = 0;   // the non-manifold vertex check of the built mesh
+  double read = 0;   // the file into memory
+  double parse = 0;  // the bytes into a soup, with its syntax, count, index and finiteness checks
+  double build = 0;  // the soup into a Surface_mesh (add_face), repairs included
+  double check = 0;  // the non-manifold vertex check of the built mesh
   double total() const { return read + parse + build + check; }
 };
 

@@ -74,8 +74,7 @@ bool LivePreview::settle_on(const Filter& filter, int source_serial, const Param
     return true;
   }
   const Version& v = shown_.version;
-  if (!v.mesh || v.filter_id != id || shown_.source_serial != source_serial || v.params != params.all())
-    return false;
+  if (!v.mesh || v.filter_id != id || shown_.source_serial != source_serial || v.params != params.all()) return false;
   if (!shown_.settled) {
     shown_.settled = true;
     Q_EMIT changed();

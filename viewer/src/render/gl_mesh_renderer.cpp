@@ -209,8 +209,7 @@ void GlMeshRenderer::draw_mesh(const GpuMesh& gpu, const Frame& frame) {
   p.setUniformValue("u_log", frame.scale.log);
   p.setUniformValue("u_range",
                     QVector2D(static_cast<float>(frame.scale.range.lo), static_cast<float>(frame.scale.range.hi)));
-  p.setUniformValue("u_material",
-                    QVector3D(frame.material.redF(), frame.material.greenF(), frame.material.blueF()));
+  p.setUniformValue("u_material", QVector3D(frame.material.redF(), frame.material.greenF(), frame.material.blueF()));
   p.setUniformValue("u_lut", 0);
   p.setUniformValue("u_wire_pass", false);
   glActiveTexture(GL_TEXTURE0);

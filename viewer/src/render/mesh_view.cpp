@@ -235,9 +235,7 @@ void MeshView::release_renderer() {
   gl_ready_ = false;
 }
 
-bool MeshView::field_drawn() const {
-  return field_ && data_ && field_->gpu_values.size() == data_->vertex_count();
-}
+bool MeshView::field_drawn() const { return field_ && data_ && field_->gpu_values.size() == data_->vertex_count(); }
 
 void MeshView::paintGL() {
   const qreal ratio = devicePixelRatioF();
@@ -314,8 +312,7 @@ void MeshView::draw_overlay(QPaintDevice* device) {
   if (drew_proxy_) detail += tr(" · moving: %L1-triangle proxy").arg(drawn_triangles_);
   painter.drawText(box, Qt::AlignLeft | Qt::AlignBottom, detail);
   draw_marker(painter);
-  if (field_drawn())
-    draw_legend(painter, legend_rect(size()), *field_, scale_, style_.colormap, style_.reversed);
+  if (field_drawn()) draw_legend(painter, legend_rect(size()), *field_, scale_, style_.colormap, style_.reversed);
 }
 
 QMatrix4x4 MeshView::mvp() const {
