@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <random>
 #include <string>
@@ -504,14 +506,59 @@ SurfaceDistance surface_distance(const Mesh& reference, const Mesh& distorted, c
   out.bbox_diagonal = bbox_diagonal(reference);
   progress.set_stage("building search trees", 0.0, 0.05);
   Tree reference_tree, distorted_tree;
-  tbb::parallel_invoke([&] { prepare(reference_tree, reference); }, [&] { prepare(distorted_tree, distorted); });
+  auto prepare_reference = [&] { prepare(reference_tree, reference); };
+  auto prepare_distorted = [&] { prepare(distorted_tree, distorted); };
+  if (params.parallel) {
+    tbb::parallel_invoke(prepare_reference, prepare_distorted);
+  } else {
+    prepare_reference();
+    prepare_distorted();
+  }
 
-  progress.set_stage("reference to distorted", 0.05, 0.525);
-  const Direction forward =
-      measure(reference, distorted, distorted_tree, params, progress, out.reference_vertex_distance);
-  progress.set_stage("distorted to reference", 0.525, 1.0);
-  const Direction backward =
-      measure(distorted, reference, reference_tree, params, progress, out.distorted_vertex_distance);
+  // Both directions at once: each has serial parts (sample placement, the sums,
+  // the refinement's bookkeeping) that the other's parallel loops fill in. Each
+  // reports its own fraction; the job's is their mean.
+  progress.set_stage("both directions", 0.05, 1.0);
+  std::atomic<double> done[2] = {0.0, 0.0};
+  auto half = [&](int k) {
+    return [&, k](double fraction, const std::string&) {
+      done[k].store(fraction, std::memory_order_relaxed);
+      progress.report(0.5 * (done[0].load(std::memory_order_relaxed) + done[1].load(std::memory_order_relaxed)));
+    };
+  };
+  Progress forward_progress(half(0)), backward_progress(half(1));
+  forward_progress.link_cancel(progress);
+  backward_progress.link_cancel(progress);
+  Direction forward, backward;
+  // A failure stays inside its branch: an exception leaving parallel_invoke would
+  // cancel the other branch's loops silently, midway, and it would go on with
+  // half its distances. Each stops on its own (a cancel reaches both), then the
+  // first failure is thrown.
+  std::exception_ptr failed[2];
+  auto measure_forward = [&] {
+    try {
+      forward = measure(reference, distorted, distorted_tree, params, forward_progress, out.reference_vertex_distance);
+    } catch (...) {
+      failed[0] = std::current_exception();
+    }
+  };
+  auto measure_backward = [&] {
+    try {
+      backward =
+          measure(distorted, reference, reference_tree, params, backward_progress, out.distorted_vertex_distance);
+    } catch (...) {
+      failed[1] = std::current_exception();
+    }
+  };
+  if (params.parallel) {
+    tbb::parallel_invoke(measure_forward, measure_backward);
+  } else {
+    measure_forward();
+    if (!failed[0]) measure_backward();
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
+  progress.check_cancel();
 
   out.ref_to_dist = stats_of(forward.acc, forward.maximum);
   out.dist_to_ref = stats_of(backward.acc, backward.maximum);
