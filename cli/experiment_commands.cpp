@@ -330,7 +330,8 @@ std::string python_package_root() {
 }
 
 // Statistics and figures are scipy's and matplotlib's, through the Python module:
-// the verb's line, already checked, is handed to `python3 -m meshqa.MODULE`.
+// the verb's line, already checked, is handed to `MESHQA_PYTHON -m meshqa.MODULE`
+// (the interpreter CMake found, not the first python3 on PATH).
 [[noreturn]] void run_python(const char* module, const std::vector<std::string>& arguments) {
   const std::string root = python_package_root();
   const char* old = std::getenv("PYTHONPATH");

@@ -105,17 +105,17 @@ def start_display():
     xvfb = shutil.which("Xvfb")
     if not xvfb:
         sys.exit("meshlabserver needs an X display: set DISPLAY or install xvfb")
-    for number in range(91, 120):
-        if not os.path.exists(f"/tmp/.X11-unix/X{number}") and not os.path.exists(f"/tmp/.X{number}-lock"):
-            break
-    server = subprocess.Popen([xvfb, f":{number}", "-screen", "0", "640x480x24", "-nolisten", "tcp"],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    for _ in range(50):
-        if os.path.exists(f"/tmp/.X11-unix/X{number}"):
-            break
-        time.sleep(0.1)
-    env = dict(os.environ, DISPLAY=f":{number}")
-    return server, env
+    # Xvfb picks a free display itself and writes its number to the pipe once ready.
+    read_end, write_end = os.pipe()
+    server = subprocess.Popen([xvfb, "-displayfd", str(write_end), "-screen", "0", "640x480x24", "-nolisten", "tcp"],
+                              pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_end)
+    with os.fdopen(read_end) as pipe:
+        number = pipe.readline().strip()
+    if not number:
+        server.terminate()
+        sys.exit("Xvfb did not start")
+    return server, dict(os.environ, DISPLAY=f":{number}")
 
 
 def meshlab_distances(log, sampled_names):

@@ -94,14 +94,14 @@ std::string refusal_reason(const Mesh& mesh, const std::vector<Vertex>& corners)
 struct Built {
   Mesh mesh;
   std::string problem;  // empty when the mesh is sound
-  double check_seconds = 0;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Built try_build(const PolygonSoup& soup) {
+// check_seconds gains the time of the non-manifold vertex check.
+Built try_build(const PolygonSoup& soup, double& check_seconds) {
   const std::size_t vertices = soup.vertex_count();
   const std::size_t faces = soup.face_count();
   Built built;
@@ -127,7 +127,7 @@ Built try_build(const PolygonSoup& soup) {
   std::size_t first = 0;
   if (detail::count_non_manifold_vertices(mesh, &first) > 0)
     built.problem = "vertex " + std::to_string(first) + " is a non-manifold vertex (its faces do not form one fan)";
-  built.check_seconds = seconds_since(check_start);
+  check_seconds += seconds_since(check_start);
   return built;
 }
 
@@ -140,7 +140,8 @@ Mesh point_set(const PolygonSoup& soup) {
 }
 
 // From a checked soup to the mesh the options ask for: as it is when it is clean,
-// repaired (and reported) when not, refused when strict.
+// repaired (and reported) when not, refused when strict. check_seconds gains the
+// time of the manifold checks.
 Mesh build_soup(PolygonSoup soup, const fs::path& file, const ReadOptions& options, double& check_seconds) {
   LoadReport local;
   LoadReport& report = options.report ? *options.report : local;
@@ -154,22 +155,19 @@ Mesh build_soup(PolygonSoup soup, const fs::path& file, const ReadOptions& optio
   }
   if (options.strict) {
     if (auto problem = face_problem(soup, options.require_triangles)) detail::fail(file, *problem);
-    Built built = try_build(soup);
-    check_seconds = built.check_seconds;
+    Built built = try_build(soup, check_seconds);
     if (!built.problem.empty()) detail::fail(file, built.problem);
     return std::move(built.mesh);
   }
   const bool faces_sound = !face_problem(soup, false);
   Built built;
-  if (faces_sound) built = try_build(soup);
+  if (faces_sound) built = try_build(soup, check_seconds);
   if (!faces_sound || !built.problem.empty()) {
     detail::repair_soup(soup, report);
     if (soup.face_count() == 0) detail::fail(file, "no faces left after dropping the degenerate ones");
-    check_seconds += built.check_seconds;
-    built = try_build(soup);
+    built = try_build(soup, check_seconds);
     if (!built.problem.empty()) detail::fail(file, "cannot be repaired: " + built.problem);
   }
-  check_seconds += built.check_seconds;
   if (options.require_triangles && !detail::triangulate(built.mesh, report))
     detail::fail(file, "a polygon cannot be triangulated");
   return std::move(built.mesh);
@@ -209,6 +207,13 @@ PolygonSoup read_soup(std::string_view data, const fs::path& file) {
       break;
   }
   detail::check_soup(soup, file);
+  return soup;
+}
+
+PolygonSoup timed_read_soup(std::string_view data, const fs::path& file, const ReadOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PolygonSoup soup = read_soup(data, file);
+  if (options.timings) options.timings->parse = seconds_since(start);
   return soup;
 }
 
@@ -252,13 +257,8 @@ Mesh read_mesh(const fs::path& file, const ReadOptions& options) {
   return guarded(file, [&] {
     const auto start = std::chrono::steady_clock::now();
     const std::string bytes = detail::read_whole_file(file);
-    const auto read = std::chrono::steady_clock::now();
-    PolygonSoup soup = read_soup(bytes, file);
-    if (options.timings) {
-      options.timings->read = std::chrono::duration<double>(read - start).count();
-      options.timings->parse = seconds_since(read);
-    }
-    return build_mesh(std::move(soup), file, options);
+    if (options.timings) options.timings->read = seconds_since(start);
+    return build_mesh(timed_read_soup(bytes, file, options), file, options);
   });
 }
 
@@ -266,13 +266,8 @@ Mesh read_mesh_from_memory(std::string_view bytes, const fs::path& name, const R
   return guarded(name, [&] {
     if (bytes.empty()) detail::fail(name, "empty file");
     detail::check_start(bytes.substr(0, detail::kHeadBytes), bytes.size(), name);
-    const auto start = std::chrono::steady_clock::now();
-    PolygonSoup soup = read_soup(bytes, name);
-    if (options.timings) {
-      options.timings->read = 0;
-      options.timings->parse = seconds_since(start);
-    }
-    return build_mesh(std::move(soup), name, options);
+    if (options.timings) options.timings->read = 0;
+    return build_mesh(timed_read_soup(bytes, name, options), name, options);
   });
 }
 

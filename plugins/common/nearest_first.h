@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Closest points: on one triangle, and on a CGAL AABB tree of triangles, opening
-// the nearer of two boxes first. CGAL 5.5's closest_point() always opens the left box first, so it often
-// walks a far subtree before the near one has shrunk the search sphere; going
-// nearest first, the sphere is small early and most boxes are never opened. The
-// answer is the same closest distance: only boxes farther than the best point
-// found so far are skipped, exactly as in CGAL's own traversal.
+// the nearer of two boxes first. CGAL 5.5's closest_point() always opens the left
+// box first, so it often walks a far subtree before the near one has shrunk the
+// search sphere; going nearest first, the sphere is small early and most boxes are
+// never opened. The answer is the same closest distance: only boxes farther than
+// the best point found so far are skipped, exactly as in CGAL's own traversal.
 #pragma once
 
 #include <CGAL/AABB_tree.h>
@@ -91,7 +91,9 @@ class NearestFirstProjection {
   // Without a hint: the first box opened on the way down is the nearest one, so a
   // close candidate comes at once.
   explicit NearestFirstProjection(const Traits& traits)
-      : squared_(std::numeric_limits<double>::infinity()), traits_(traits) {}
+      : closest_(Point(0, 0, 0), typename Primitive::Id()),
+        squared_(std::numeric_limits<double>::infinity()),
+        traits_(traits) {}
 
   bool go_further() const { return true; }
 
@@ -105,6 +107,7 @@ class NearestFirstProjection {
     }
   }
 
+  // Only CGAL's debug checks call this one.
   template <class Node>
   bool do_intersect(const Point& query, const Node& node) const {
     return box_distance(query, node.bbox()) <= squared_;

@@ -5,8 +5,8 @@ meshqa_set_warnings(meshqa_3drwpsnr)
 meshqa_use_pch(meshqa_3drwpsnr)
 
 meshqa_add_plugin(meshqa_plugin_3drwpsnr SOURCES plugin.cpp LIBRARIES meshqa_3drwpsnr)
-# The exact pairwise mean is a sqrt per pair of vertices. Without errno to set the
-# compiler turns them into vector instructions; without contraction into FMA every
-# instruction set gives the same sums. Its flags differ from the shared header's.
+# The kernel of the exact pairwise mean: without contraction into FMA its scalar
+# tail rounds as the vector lanes do on every target. Its flags differ from the
+# precompiled header's, so it is built without it.
 set_source_files_properties(pairwise_kernel.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)

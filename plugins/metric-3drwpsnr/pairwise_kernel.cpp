@@ -25,21 +25,6 @@ double tail(const double* x, const double* y, const double* z, std::size_t j, st
   return s0;
 }
 
-#ifndef MESHQA_X86_KERNELS
-double row_sum_plain(const double* x, const double* y, const double* z, std::size_t n, std::size_t i) {
-  const double xi = x[i], yi = y[i], zi = z[i];
-  double s[4] = {0, 0, 0, 0};
-  std::size_t j = i + 1;
-  for (; j + 4 <= n; j += 4)
-    for (std::size_t k = 0; k < 4; ++k) {
-      const double dx = x[j + k] - xi, dy = y[j + k] - yi, dz = z[j + k] - zi;
-      s[k] += std::sqrt(dx * dx + dy * dy + dz * dz);
-    }
-  s[0] = tail(x, y, z, j, n, xi, yi, zi, s[0]);
-  return (s[0] + s[1]) + (s[2] + s[3]);
-}
-#endif
-
 #ifdef MESHQA_X86_KERNELS
 
 double row_sum_sse2(const double* x, const double* y, const double* z, std::size_t n, std::size_t i) {
@@ -79,6 +64,21 @@ __attribute__((target("avx2"))) double row_sum_avx2(const double* x, const doubl
   double s[4];
   _mm256_storeu_pd(s, sum);
   s[0] = tail(x, y, z, j, n, x[i], y[i], z[i], s[0]);
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+#else
+
+double row_sum_plain(const double* x, const double* y, const double* z, std::size_t n, std::size_t i) {
+  const double xi = x[i], yi = y[i], zi = z[i];
+  double s[4] = {0, 0, 0, 0};
+  std::size_t j = i + 1;
+  for (; j + 4 <= n; j += 4)
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double dx = x[j + k] - xi, dy = y[j + k] - yi, dz = z[j + k] - zi;
+      s[k] += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+  s[0] = tail(x, y, z, j, n, xi, yi, zi, s[0]);
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
 

@@ -35,8 +35,6 @@ Points vertex_points(const Mesh& mesh) {
   return points;
 }
 
-// Σ_j ‖p_i − p_j‖ for j > i, with the coordinates in separate arrays so the loop
-// streams through memory; four partial sums shorten the dependency chain.
 // Sum of values in a fixed order with compensation, so parallel runs agree exactly.
 double compensated_sum(const std::vector<double>& values) {
   double sum = 0, carry = 0;

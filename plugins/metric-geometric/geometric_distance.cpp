@@ -76,27 +76,39 @@ struct Hit {
   Face face;
 };
 
+Hit hit_of(const PlainPoint& query, const Tree::Point_and_primitive_id& closest) {
+  return {std::sqrt(CGAL::squared_distance(query, closest.first)), closest.second};
+}
+
 Hit closest(const Tree& tree, const Point& p) {
   const PlainPoint query = plain_point(p);
-  const auto [q, face] = closest_point_nearest_first(tree, query);
-  return {std::sqrt(CGAL::squared_distance(query, q)), face};
+  return hit_of(query, closest_point_nearest_first(tree, query));
 }
 
 // The same, starting from a target face known to be near (a neighbour's answer).
 Hit closest_near(const Tree& tree, const Mesh& target, const Point& p, Face near) {
   const PlainPoint query = plain_point(p);
   const Tree::Point_and_primitive_id hint(plain_point(target.point(target.target(target.halfedge(near)))), near);
-  const auto [q, face] = closest_point_nearest_first(tree, query, hint);
-  return {std::sqrt(CGAL::squared_distance(query, q)), face};
+  return hit_of(query, closest_point_nearest_first(tree, query, hint));
 }
 
-// The distance from a hint: the previous answer of a nearby query. Face samples
-// come face by face, so consecutive ones are close, and the k-d tree search for a
-// hint is saved.
+// The distance from a hint, which becomes this query's answer: face samples come
+// face by face, so each one's answer is close to the next one's.
 double closest_distance(const Tree& tree, const Point& p, Tree::Point_and_primitive_id& hint) {
   const PlainPoint query = plain_point(p);
   hint = closest_point_nearest_first(tree, query, hint);
-  return std::sqrt(CGAL::squared_distance(query, hint.first));
+  return hit_of(query, hint).distance;
+}
+
+// Runs a and b, at once when parallel.
+template <class A, class B>
+void both(bool parallel, const A& a, const B& b) {
+  if (parallel) {
+    tbb::parallel_invoke(a, b);
+  } else {
+    a();
+    b();
+  }
 }
 
 std::array<Point, 3> corners(const Mesh& mesh, Face f) {
@@ -169,8 +181,10 @@ Sampled sample(const Mesh& mesh, const Tree& target, const SurfaceDistanceParams
     meshqa::for_each_block(
         chunk.size(), params.parallel, counter,
         [&](std::size_t begin, std::size_t end) {
-          auto hint = closest_point_nearest_first(target, plain_point(chunk[begin]));
-          for (std::size_t i = begin; i < end; ++i) d[i] = closest_distance(target, chunk[i], hint);
+          const PlainPoint first = plain_point(chunk[begin]);
+          auto hint = closest_point_nearest_first(target, first);
+          d[begin] = hit_of(first, hint).distance;
+          for (std::size_t i = begin + 1; i < end; ++i) d[i] = closest_distance(target, chunk[i], hint);
         },
         kGrain);
     for (double x : d) out.acc.add_face(x);
@@ -506,14 +520,8 @@ SurfaceDistance surface_distance(const Mesh& reference, const Mesh& distorted, c
   out.bbox_diagonal = bbox_diagonal(reference);
   progress.set_stage("building search trees", 0.0, 0.05);
   Tree reference_tree, distorted_tree;
-  auto prepare_reference = [&] { prepare(reference_tree, reference); };
-  auto prepare_distorted = [&] { prepare(distorted_tree, distorted); };
-  if (params.parallel) {
-    tbb::parallel_invoke(prepare_reference, prepare_distorted);
-  } else {
-    prepare_reference();
-    prepare_distorted();
-  }
+  both(
+      params.parallel, [&] { prepare(reference_tree, reference); }, [&] { prepare(distorted_tree, distorted); });
 
   // Both directions at once: each has serial parts (sample placement, the sums,
   // the refinement's bookkeeping) that the other's parallel loops fill in. Each
@@ -550,12 +558,7 @@ SurfaceDistance surface_distance(const Mesh& reference, const Mesh& distorted, c
       failed[1] = std::current_exception();
     }
   };
-  if (params.parallel) {
-    tbb::parallel_invoke(measure_forward, measure_backward);
-  } else {
-    measure_forward();
-    if (!failed[0]) measure_backward();
-  }
+  both(params.parallel, measure_forward, measure_backward);
   for (const std::exception_ptr& e : failed)
     if (e) std::rethrow_exception(e);
   progress.check_cancel();

@@ -16,6 +16,18 @@ LivePreview::LivePreview(Document& document, JobRunner& jobs, SmoothingPanel& sm
           });
 }
 
+namespace {
+
+// True when a preview made by `filter_id` with `made_params` from version
+// `made_from` is the one `filter` with `params` would make from `source_serial`.
+bool same_preview(const QString& filter_id, int made_from, const std::map<std::string, ParamValue>& made_params,
+                  const Filter& filter, int source_serial, const ParamValues& params) {
+  return filter_id == QString::fromStdString(filter.info().id) && made_from == source_serial &&
+         made_params == params.all();
+}
+
+}  // namespace
+
 void LivePreview::request(bool released) {
   const auto filter = smoothing_.filter();
   const Model* model = document_.model(document_.active_model());
@@ -62,24 +74,25 @@ void LivePreview::request(bool released) {
       true);
 }
 
-// A release at the value shown, or at the value being made, needs no new preview:
-// that one becomes the settled one.
 bool LivePreview::settle_on(const Filter& filter, int source_serial, const ParamValues& params) {
-  const QString id = QString::fromStdString(filter.info().id);
   if (job_) {
-    if (again_ || running_.filter_id != id || running_.source_serial != source_serial ||
-        running_.params != params.all())
+    if (again_ ||
+        !same_preview(running_.filter_id, running_.source_serial, running_.params, filter, source_serial, params))
       return false;
     running_.settled = true;
     return true;
   }
-  const Version& v = shown_.version;
-  if (!v.mesh || v.filter_id != id || shown_.source_serial != source_serial || v.params != params.all()) return false;
+  if (!shows(filter, source_serial, params)) return false;
   if (!shown_.settled) {
     shown_.settled = true;
     Q_EMIT changed();
   }
   return true;
+}
+
+bool LivePreview::shows(const Filter& filter, int source_serial, const ParamValues& params) const {
+  const Version& v = shown_.version;
+  return v.mesh && same_preview(v.filter_id, shown_.source_serial, v.params, filter, source_serial, params);
 }
 
 bool LivePreview::drop() {
@@ -95,14 +108,11 @@ bool LivePreview::apply() {
   const auto filter = smoothing_.filter();
   const int model_id = document_.active_model();
   const Model* model = document_.model(model_id);
-  if (!filter || !model || !shown_.version.mesh) return false;
-  const ParamValues params =
-      resolve_parameters(filter->parameters(), model->current_version().mesh.get(), smoothing_.values());
-  const Version& v = shown_.version;
-  if (shown_.source_serial != model->current_version().serial ||
-      v.filter_id != QString::fromStdString(filter->info().id) || v.params != params.all())
+  if (!filter || !model) return false;
+  const Version& source = model->current_version();
+  if (!shows(*filter, source.serial, resolve_parameters(filter->parameters(), source.mesh.get(), smoothing_.values())))
     return false;
-  Version kept = v;
+  Version kept = shown_.version;
   drop();
   document_.push_version(model_id, std::move(kept));
   Q_EMIT message(tr("Applied %1").arg(document_.describe(Role::Distorted)), false);

@@ -45,7 +45,11 @@ class LivePreview : public QObject {
 
  private:
   void job_finished(int id, JobOutcome outcome, const QString& message, double seconds);
+  // A release at the value shown, or at the value being made, needs no new
+  // preview: that one becomes the settled one.
   bool settle_on(const Filter& filter, int source_serial, const ParamValues& params);
+  // True when the preview shown is what the filter with these values makes of that version.
+  bool shows(const Filter& filter, int source_serial, const ParamValues& params) const;
 
   struct Shown {
     Version version;

@@ -2,7 +2,8 @@
 // Interactive smoothing: a strength slider (0–1) over any smoothing filter of the
 // registry, with the filter's other parameters (iterations, preserve boundaries,
 // ...) generated from its declaration. Moving a control asks for a live preview
-// at most every 120 ms, and at once when the slider is let go; Apply turns the result into a new version.
+// at most every 120 ms, and at once when the slider is let go; Apply turns the
+// result into a new version.
 //
 // A smoothing filter is one whose name or id says "smooth"; its strength is its
 // first real parameter with a finite range, which the slider spans.

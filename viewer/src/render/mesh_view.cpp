@@ -224,7 +224,6 @@ void MeshView::initializeGL() {
     release_renderer();
     doneCurrent();
   });
-  gl_ready_ = gl_error_.isEmpty();
   geometry_dirty_ = data_ != nullptr;  // a new renderer holds nothing yet
   scalars_dirty_ = true;
 }
@@ -232,7 +231,6 @@ void MeshView::initializeGL() {
 void MeshView::release_renderer() {
   if (renderer_) renderer_->release();
   renderer_.reset();
-  gl_ready_ = false;
 }
 
 bool MeshView::field_drawn() const { return field_ && data_ && field_->gpu_values.size() == data_->vertex_count(); }
@@ -247,12 +245,13 @@ void MeshView::paintGL() {
 // on `overlay` in widget coordinates (its device pixel ratio scales it).
 void MeshView::render_frame(QPaintDevice* overlay, const QSize& pixels) {
   if (renderer_) {
-    if (gl_ready_ && geometry_dirty_) {
+    const bool ready = gl_ready();
+    if (ready && geometry_dirty_) {
       renderer_->set_geometry(data_);
       geometry_dirty_ = false;
       scalars_dirty_ = true;  // the buffers swapped in may hold another field
     }
-    if (gl_ready_ && scalars_dirty_) {
+    if (ready && scalars_dirty_) {
       // A field that does not match the mesh (another vertex count) is not drawn.
       renderer_->set_values(field_drawn() ? field_ : nullptr);
       scalars_dirty_ = false;

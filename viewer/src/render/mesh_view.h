@@ -127,6 +127,7 @@ class MeshView : public QOpenGLWidget {
  private:
   int level_to_draw();
   void release_renderer();
+  bool gl_ready() const { return renderer_ && gl_error_.isEmpty(); }
   void draw_overlay(QPaintDevice* device);
   void render_frame(QPaintDevice* overlay, const QSize& pixels);
   void edited(bool interacting);
@@ -144,7 +145,6 @@ class MeshView : public QOpenGLWidget {
   Camera camera_;
   bool camera_set_ = false;
 
-  bool gl_ready_ = false;
   QString gl_error_;
   bool geometry_dirty_ = false;
   bool scalars_dirty_ = false;

@@ -11,7 +11,7 @@
 namespace meshqa::viewer {
 
 QImage MeshView::render_image(qreal scale) {
-  if (!gl_ready_ || !context() || !(scale > 0)) return {};
+  if (!gl_ready() || !context() || !(scale > 0)) return {};
   const QSize pixels(static_cast<int>(std::lround(width() * scale)), static_cast<int>(std::lround(height() * scale)));
   makeCurrent();
   QOpenGLFramebufferObjectFormat format;
