@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "curvature.h"
@@ -11,6 +12,7 @@
 #include "meshqa/progress.h"
 #include "msdm.h"
 #include "msdm2.h"
+#include "rank_pairing.h"
 #include "smoothing.h"
 #include "sphere_walk.h"
 #include "surface_graph.h"
@@ -46,6 +48,37 @@ Mesh cylinder(double r, int around, int rings) {
       }
     }
   return mesh;
+}
+
+// MEPP's pairing as a plain scan upwards through the clipped rank window.
+std::vector<std::uint32_t> pair_by_scan(const SamplePoints& from, const SamplePoints& to) {
+  const std::size_t gap = from.size() > to.size() ? from.size() - to.size() : to.size() - from.size();
+  const std::size_t last = to.size() - 1;
+  std::vector<std::uint32_t> pair;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const std::size_t lo = std::min(i > 2 * gap ? i - 2 * gap : 0, last), hi = std::min(i + 2 * gap, last);
+    std::size_t best = lo;
+    double best_d2 = 0;
+    for (std::size_t j = lo; j <= hi; ++j) {
+      const double dx = to.x[j] - from.x[i], dy = to.y[j] - from.y[i], dz = to.z[j] - from.z[i];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (j == lo || d2 < best_d2) best_d2 = d2, best = j;
+    }
+    pair.push_back(static_cast<std::uint32_t>(best));
+  }
+  return pair;
+}
+
+// Points on a coarse grid, so that equal distances (ties) are common.
+SamplePoints grid_points(std::size_t n, std::mt19937& random, double scale = 1) {
+  std::uniform_int_distribution<int> cell(0, 3);
+  SamplePoints p;
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x.push_back(scale * cell(random));
+    p.y.push_back(scale * cell(random));
+    p.z.push_back(scale * cell(random));
+  }
+  return p;
 }
 
 Mesh smoothed(const Mesh& mesh, double factor) {
@@ -432,6 +465,42 @@ TEST(Msdm, RefusesBadParameters) {
   MsdmParams p;
   p.window_radius = 0;
   EXPECT_THROW(compute_msdm(bunny, bunny, p, progress), ParameterError);
+}
+
+}  // namespace
+}  // namespace meshqa
+
+namespace meshqa {
+namespace {
+
+TEST(MsdmPairing, MatchesAPlainScanForEveryWindowShape) {
+  std::mt19937 random(7);
+  std::vector<std::uint32_t> pair;
+  // Equal sizes (g = 0), small and large gaps, `from` longer than `to` (queries
+  // past the last rank), windows clipped at both ends, and runs shorter than a
+  // vector group.
+  const std::pair<std::size_t, std::size_t> sizes[] = {{1, 1},   {5, 5},   {40, 40},  {3, 9},    {9, 3},
+                                                       {60, 50}, {50, 60}, {200, 17}, {17, 200}, {613, 597}};
+  for (const auto& [from_size, to_size] : sizes)
+    for (int round = 0; round < 5; ++round) {
+      const SamplePoints from = grid_points(from_size, random), to = grid_points(to_size, random);
+      for (auto kernel : {RankPairing::Kernel::Widest, RankPairing::Kernel::Sse2, RankPairing::Kernel::Scalar}) {
+        RankPairing(kernel).pair(from, to, pair);
+        EXPECT_EQ(pair, pair_by_scan(from, to))
+            << from_size << " against " << to_size << ", kernel " << static_cast<int>(kernel);
+      }
+    }
+}
+
+TEST(MsdmPairing, DistancesBeyondTheDoubleRangeStillPairWithinTheWindow) {
+  std::mt19937 random(11);
+  // Squared distances overflow to +∞: every candidate ties, and the lowest rank wins.
+  const SamplePoints from = grid_points(70, random, 1e300), to = grid_points(50, random, -1e300);
+  std::vector<std::uint32_t> pair;
+  for (auto kernel : {RankPairing::Kernel::Widest, RankPairing::Kernel::Sse2, RankPairing::Kernel::Scalar}) {
+    RankPairing(kernel).pair(from, to, pair);
+    EXPECT_EQ(pair, pair_by_scan(from, to)) << "kernel " << static_cast<int>(kernel);
+  }
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
+#include "rank_pairing.h"
 #include "sphere_walk.h"
 #include "surface_graph.h"
 
@@ -26,46 +27,52 @@ constexpr double kStructureWeight = 0.5;  // MEPP: weight of S against L and C
 // The samples of one window in walk order: curvature and position.
 struct Samples {
   std::vector<double> value;
-  std::vector<double> xyz;
+  SamplePoints at;
   std::size_t size() const { return value.size(); }
-  const double* point(std::size_t i) const { return &xyz[3 * i]; }
+  void clear() {
+    value.clear();
+    at.x.clear(), at.y.clear(), at.z.clear();
+  }
+  void add(double curvature, double x, double y, double z) {
+    value.push_back(curvature);
+    at.x.push_back(x), at.y.push_back(y), at.z.push_back(z);
+  }
 };
 
 struct Scratch {
   WalkBuffers walk;
   Samples reference, distorted;
   std::vector<double> reference_weight, distorted_weight;
+  std::vector<std::uint32_t> reference_pair, distorted_pair;
+  RankPairing pairing;
 };
-
-double squared_distance3(const double* a, const double* b) {
-  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-}
 
 // One sample per walked edge, as MEPP: the end vertex when it is inside the ball,
 // else the point where the edge leaves the ball, with the curvature interpolated.
 void collect(const SurfaceGraph& graph, const std::vector<double>& field, std::uint32_t v, double radius, Scratch& s,
              Samples& out) {
-  out.value.clear();
-  out.xyz.clear();
+  out.clear();
   walk_ball(graph, v, radius, EdgeRule::MeppOutward, s.walk, [&](const WalkedEdge& e) {
     if (e.reached) {
       const double* q = graph.position(e.to);
-      out.value.push_back(field[e.to]);
-      out.xyz.insert(out.xyz.end(), {q[0], q[1], q[2]});
+      out.add(field[e.to], q[0], q[1], q[2]);
       return;
     }
     const double t = e.fraction;
     const double* p = graph.position(e.from);
-    out.value.push_back((1 - t) * field[e.from] + t * field[e.to]);
-    out.xyz.insert(out.xyz.end(), {p[0] + t * e.edge[0], p[1] + t * e.edge[1], p[2] + t * e.edge[2]});
+    out.add((1 - t) * field[e.from] + t * field[e.to], p[0] + t * e.edge[0], p[1] + t * e.edge[1],
+            p[2] + t * e.edge[2]);
   });
 }
 
 void gaussian_weights(const Samples& samples, const double* centre, double sigma, std::vector<double>& w) {
   const double k = 1.0 / (2.0 * sigma * sigma);
+  const SamplePoints& p = samples.at;
   w.resize(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) w[i] = std::exp(-squared_distance3(samples.point(i), centre) * k);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double d[3] = {p.x[i] - centre[0], p.y[i] - centre[1], p.z[i] - centre[2]};
+    w[i] = std::exp(-(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * k);
+  }
 }
 
 struct Moments {
@@ -87,32 +94,15 @@ Moments weighted_moments(const Samples& samples, const std::vector<double>& w) {
   return m;
 }
 
-// MEPP's pairing: sample i of `from` meets the nearest sample of `to` among ranks
-// i − 2g .. i + 2g, g the difference of the window sizes (the walks follow the same
-// connectivity, so equal ranks are the same edge where the windows agree).
-std::size_t nearest_by_rank(const Samples& from, std::size_t i, const Samples& to, std::size_t gap) {
-  const std::size_t last = to.size() - 1;
-  std::size_t lo = i > 2 * gap ? i - 2 * gap : 0;
-  lo = std::min(lo, last);
-  const std::size_t hi = std::min(i + 2 * gap, last);
-  std::size_t best = lo;
-  double best_d2 = squared_distance3(to.point(lo), from.point(i));
-  for (std::size_t j = lo + 1; j <= hi; ++j) {
-    const double d2 = squared_distance3(to.point(j), from.point(i));
-    if (d2 < best_d2) best_d2 = d2, best = j;
-  }
-  return best;
-}
-
-// Σ w_i (x_i − mean_from)(y_{pair(i)} − mean_to) / Σ w_i over the samples of `from`.
+// Σ w_i (x_i − mean_from)(y_{pair(i)} − mean_to) / Σ w_i over the samples of `from`,
+// each paired with a sample of `to` by MEPP's rank-window matching.
 double half_covariance(const Samples& from, const std::vector<double>& w, double mean_from, const Samples& to,
-                       double mean_to) {
-  const std::size_t gap = from.size() > to.size() ? from.size() - to.size() : to.size() - from.size();
+                       double mean_to, Scratch& s, std::vector<std::uint32_t>& pair) {
+  s.pairing.pair(from.at, to.at, pair);
   double sw = 0, sum = 0;
   for (std::size_t i = 0; i < from.size(); ++i) {
-    const std::size_t j = nearest_by_rank(from, i, to, gap);
     sw += w[i];
-    sum += w[i] * (from.value[i] - mean_from) * (to.value[j] - mean_to);
+    sum += w[i] * (from.value[i] - mean_from) * (to.value[pair[i]] - mean_to);
   }
   return sum / sw;
 }
@@ -135,9 +125,10 @@ double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma,
   // MEPP weights both halves of the covariance by the distance to the distorted
   // mesh's vertex.
   gaussian_weights(s.reference, f.distorted.position(v), sigma, s.reference_weight);
-  const double cov = (half_covariance(s.reference, s.reference_weight, x.mean, s.distorted, y.mean) +
-                      half_covariance(s.distorted, s.distorted_weight, y.mean, s.reference, x.mean)) /
-                     2;
+  const double cov =
+      (half_covariance(s.reference, s.reference_weight, x.mean, s.distorted, y.mean, s, s.reference_pair) +
+       half_covariance(s.distorted, s.distorted_weight, y.mean, s.reference, x.mean, s, s.distorted_pair)) /
+      2;
   // σxσy as √(σx²σy²): the same value, and exactly the covariance for identical windows.
   const double sxy = std::sqrt(x.variance * y.variance);
   const double luminance = std::abs(x.mean - y.mean) / (std::max(x.mean, y.mean) + 1);

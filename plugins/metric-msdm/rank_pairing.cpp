@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Query i's window starts at rank i − 2g and has 4g + 1 ranks, so the windows of
+// consecutive queries slide by one rank: lane k of a register takes query i + k, and
+// one unaligned load gives each lane its next candidate. Where a window is clipped
+// by an end of `to`, the lanes read padding at +∞, which is never nearer.
+#include "rank_pairing.h"
+
+#include <algorithm>
+#include <limits>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define MESHQA_X86_KERNELS 1
+#endif
+
+namespace meshqa {
+namespace {
+
+constexpr std::size_t kGroup = 8;  // queries per step of the kernels
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Window {
+  std::size_t lo, hi;  // ranks of `to`, inclusive
+};
+
+Window window_of(std::size_t i, std::size_t gap, std::size_t to_size) {
+  const std::size_t last = to_size - 1;
+  const std::size_t lo = std::min(i > 2 * gap ? i - 2 * gap : 0, last);
+  return {lo, std::min(i + 2 * gap, last)};
+}
+
+std::uint32_t scan(const SamplePoints& from, std::size_t i, const SamplePoints& to, std::size_t gap) {
+  const Window w = window_of(i, gap, to.size());
+  const double x = from.x[i], y = from.y[i], z = from.z[i];
+  std::size_t best = w.lo;
+  double best_d2 = kInfinity;
+  for (std::size_t j = w.lo; j <= w.hi; ++j) {
+    const double dx = to.x[j] - x, dy = to.y[j] - y, dz = to.z[j] - z;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < best_d2) best_d2 = d2, best = j;
+  }
+  return static_cast<std::uint32_t>(best);
+}
+
+// The kernels write, for queries begin .. end-1 in groups of kGroup, the offset in
+// its window (0 .. 4g) of each query's nearest candidate, reading the candidates of
+// query i from padded rank i on (the padding is 2g long). Each lane starts at +∞ on
+// offset 0 and only moves on a strictly smaller distance, so it keeps the lowest
+// rank of a tie; a lane that met only +∞ keeps offset 0, which the caller checks.
+
+#ifdef MESHQA_X86_KERNELS
+
+__attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from, const SamplePoints& padded,
+                                                       std::size_t begin, std::size_t end, std::size_t gap,
+                                                       std::uint32_t* offset) {
+  const std::size_t span = 4 * gap + 1;
+  const __m256d one = _mm256_set1_pd(1.0), infinity = _mm256_set1_pd(kInfinity);
+  std::size_t i = begin;
+  for (; i + kGroup <= end; i += kGroup) {
+    const double *tx = &padded.x[i], *ty = &padded.y[i], *tz = &padded.z[i];
+    const __m256d ax = _mm256_loadu_pd(&from.x[i]), ay = _mm256_loadu_pd(&from.y[i]), az = _mm256_loadu_pd(&from.z[i]);
+    const __m256d bx = _mm256_loadu_pd(&from.x[i + 4]), by = _mm256_loadu_pd(&from.y[i + 4]),
+                  bz = _mm256_loadu_pd(&from.z[i + 4]);
+    __m256d best_a = infinity, best_b = infinity, at_a = _mm256_setzero_pd(), at_b = _mm256_setzero_pd();
+    __m256d t = _mm256_setzero_pd();
+    for (std::size_t k = 0; k < span; ++k, t = _mm256_add_pd(t, one)) {
+      const __m256d dxa = _mm256_sub_pd(_mm256_loadu_pd(tx + k), ax);
+      const __m256d dya = _mm256_sub_pd(_mm256_loadu_pd(ty + k), ay);
+      const __m256d dza = _mm256_sub_pd(_mm256_loadu_pd(tz + k), az);
+      const __m256d dxb = _mm256_sub_pd(_mm256_loadu_pd(tx + k + 4), bx);
+      const __m256d dyb = _mm256_sub_pd(_mm256_loadu_pd(ty + k + 4), by);
+      const __m256d dzb = _mm256_sub_pd(_mm256_loadu_pd(tz + k + 4), bz);
+      const __m256d da =
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dxa, dxa), _mm256_mul_pd(dya, dya)), _mm256_mul_pd(dza, dza));
+      const __m256d db =
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dxb, dxb), _mm256_mul_pd(dyb, dyb)), _mm256_mul_pd(dzb, dzb));
+      const __m256d closer_a = _mm256_cmp_pd(da, best_a, _CMP_LT_OQ);
+      const __m256d closer_b = _mm256_cmp_pd(db, best_b, _CMP_LT_OQ);
+      // Masks with and/or: GCC 12 turns _mm256_blendv_pd under a target attribute
+      // into a scalar select per lane.
+      best_a = _mm256_min_pd(da, best_a);
+      best_b = _mm256_min_pd(db, best_b);
+      at_a = _mm256_or_pd(_mm256_and_pd(closer_a, t), _mm256_andnot_pd(closer_a, at_a));
+      at_b = _mm256_or_pd(_mm256_and_pd(closer_b, t), _mm256_andnot_pd(closer_b, at_b));
+    }
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(offset + i), _mm256_cvttpd_epi32(at_a));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(offset + i + 4), _mm256_cvttpd_epi32(at_b));
+  }
+  return i;
+}
+
+std::size_t offsets_sse2(const SamplePoints& from, const SamplePoints& padded, std::size_t begin, std::size_t end,
+                         std::size_t gap, std::uint32_t* offset) {
+  const std::size_t span = 4 * gap + 1;
+  const __m128d one = _mm_set1_pd(1.0), infinity = _mm_set1_pd(kInfinity);
+  std::size_t i = begin;
+  for (; i + kGroup <= end; i += kGroup) {
+    __m128d best[4], at[4], q[4][3];
+    for (std::size_t r = 0; r < 4; ++r) {
+      best[r] = infinity;
+      at[r] = _mm_setzero_pd();
+      q[r][0] = _mm_loadu_pd(&from.x[i + 2 * r]);
+      q[r][1] = _mm_loadu_pd(&from.y[i + 2 * r]);
+      q[r][2] = _mm_loadu_pd(&from.z[i + 2 * r]);
+    }
+    __m128d t = _mm_setzero_pd();
+    for (std::size_t k = 0; k < span; ++k, t = _mm_add_pd(t, one))
+      for (std::size_t r = 0; r < 4; ++r) {
+        const std::size_t j = i + k + 2 * r;
+        const __m128d dx = _mm_sub_pd(_mm_loadu_pd(&padded.x[j]), q[r][0]);
+        const __m128d dy = _mm_sub_pd(_mm_loadu_pd(&padded.y[j]), q[r][1]);
+        const __m128d dz = _mm_sub_pd(_mm_loadu_pd(&padded.z[j]), q[r][2]);
+        const __m128d d2 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
+        const __m128d closer = _mm_cmplt_pd(d2, best[r]);
+        best[r] = _mm_min_pd(d2, best[r]);
+        at[r] = _mm_or_pd(_mm_and_pd(closer, t), _mm_andnot_pd(closer, at[r]));
+      }
+    for (std::size_t r = 0; r < 4; ++r) {
+      const __m128i two = _mm_cvttpd_epi32(at[r]);  // in the low two 32-bit lanes
+      offset[i + 2 * r] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(two));
+      offset[i + 2 * r + 1] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(two, 4)));
+    }
+  }
+  return i;
+}
+
+#endif
+
+std::size_t window_offsets(RankPairing::Kernel kernel, const SamplePoints& from, const SamplePoints& padded,
+                           std::size_t begin, std::size_t end, std::size_t gap, std::uint32_t* offset) {
+#ifdef MESHQA_X86_KERNELS
+  static const bool avx = __builtin_cpu_supports("avx");
+  if (kernel == RankPairing::Kernel::Widest && avx) return offsets_avx(from, padded, begin, end, gap, offset);
+  if (kernel != RankPairing::Kernel::Scalar) return offsets_sse2(from, padded, begin, end, gap, offset);
+#endif
+  (void)kernel, (void)from, (void)padded, (void)end, (void)gap, (void)offset;
+  return begin;
+}
+
+// `values` with `front` +∞ before and `back` after.
+void pad(const std::vector<double>& values, std::size_t front, std::size_t back, std::vector<double>& padded) {
+  padded.assign(front + values.size() + back, kInfinity);
+  std::copy(values.begin(), values.end(), padded.begin() + static_cast<std::ptrdiff_t>(front));
+}
+
+}  // namespace
+
+void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::vector<std::uint32_t>& pair) {
+  const std::size_t n = from.size();
+  const std::size_t gap = n > to.size() ? n - to.size() : to.size() - n;
+  pair.resize(n);
+  // Padded rank i is rank i − 2g of `to`, where query i's window starts; the kernels
+  // read up to 4g + kGroup ranks past the last query.
+  pad(to.x, 2 * gap, 4 * gap + kGroup, padded_.x);
+  pad(to.y, 2 * gap, 4 * gap + kGroup, padded_.y);
+  pad(to.z, 2 * gap, 4 * gap + kGroup, padded_.z);
+  const std::size_t done = window_offsets(kernel_, from, padded_, 0, n, gap, pair.data());
+  for (std::size_t i = 0; i < done; ++i) {
+    // Queries past last + 2g see only padding, and MEPP clips their window to the
+    // last rank; the scan does that, as it does for a window of distances at +∞.
+    const Window w = window_of(i, gap, to.size());
+    const std::size_t j = i + pair[i] - 2 * gap;  // may wrap below 0; then it fails the test
+    pair[i] = j >= w.lo && j <= w.hi ? static_cast<std::uint32_t>(j) : scan(from, i, to, gap);
+  }
+  for (std::size_t i = done; i < n; ++i) pair[i] = scan(from, i, to, gap);
+}
+
+}  // namespace meshqa

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MEPP's pairing of the samples of two MSDM windows, in its own translation unit so
+// that it can be compiled for vector units (see CMakeLists.txt).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace meshqa {
+
+// The samples of one window, as coordinate arrays.
+struct SamplePoints {
+  std::vector<double> x, y, z;
+  std::size_t size() const { return x.size(); }
+};
+
+// MEPP's pairing: for each sample i of `from`, the rank of the nearest sample of
+// `to` among ranks i − 2g .. i + 2g (clipped to `to`), g = |from.size() −
+// to.size()|; the lowest rank wins a tie. The walks of both windows follow the same
+// connectivity, so equal ranks are the same edge where the windows agree.
+// Distances are computed as (dx² + dy²) + dz² in every code path, so every
+// instruction set pairs alike. Keeps its scratch: use one per thread.
+class RankPairing {
+ public:
+  // Which code pairs the windows: the widest vector unit of this processor, or a
+  // narrower one (all give the same pairs; tests compare them).
+  enum class Kernel { Widest, Sse2, Scalar };
+  explicit RankPairing(Kernel kernel = Kernel::Widest) : kernel_(kernel) {}
+
+  // `to` must not be empty.
+  void pair(const SamplePoints& from, const SamplePoints& to, std::vector<std::uint32_t>& pair);
+
+ private:
+  Kernel kernel_;
+  SamplePoints padded_;  // `to` between runs of +∞, so that clipped windows need no test
+};
+
+}  // namespace meshqa
