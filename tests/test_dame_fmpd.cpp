@@ -153,6 +153,7 @@ TEST(DameOcclusion, AgreesWithTestingEveryTriangle) {
   using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
   const Mesh mesh = test::data_mesh("bunny2503.off");
   const OcclusionTester tester(mesh);
+  const OcclusionTester scalar(mesh, OcclusionTester::Kernel::Scalar);
   std::vector<Exact::Triangle_3> triangles;
   auto exact = [](const Point& p) { return Exact::Point_3(p.x(), p.y(), p.z()); };
   for (Face f : mesh.faces()) {
@@ -176,6 +177,8 @@ TEST(DameOcclusion, AgreesWithTestingEveryTriangle) {
       expected = g != face && CGAL::do_intersect(exact_ray, triangles[g]);
     EXPECT_EQ(tester.blocked({c.x(), c.y(), c.z()}, direction, face), expected)
         << "ray " << ray << " from face " << face;
+    EXPECT_EQ(scalar.blocked({c.x(), c.y(), c.z()}, direction, face), expected)
+        << "ray " << ray << " from face " << face << ", one ray at a time";
     blocked += expected;
   }
   // Both outcomes are well represented.
@@ -193,6 +196,8 @@ TEST(DameOcclusion, AgreesWithTestingEveryTriangle) {
     std::vector<OcclusionTester::Vec3> directions(static_cast<std::size_t>(count));
     for (auto& d : directions) d = {gaussian(random), gaussian(random), gaussian(random)};
     const std::uint64_t mask = tester.blocked_rays(origin, directions.data(), count, face);
+    // The vector lanes and the one-ray-at-a-time code answer alike.
+    EXPECT_EQ(mask, scalar.blocked_rays(origin, directions.data(), count, face)) << "packet " << packet;
     for (int r = 0; r < count; ++r)
       ASSERT_EQ((mask >> r) & 1, tester.blocked(origin, directions[static_cast<std::size_t>(r)], face) ? 1u : 0u)
           << "packet " << packet << ", ray " << r;

@@ -135,10 +135,11 @@ std::vector<double> visibility_from(const Mesh& mesh, const FaceNormals& normals
                                     Progress& progress) {
   const OcclusionTester tester(mesh);
   const auto pattern = hemisphere_directions(directions);
+  const std::vector<std::uint32_t> order = tester.faces_in_leaf_order();
   std::vector<double> out(mesh.number_of_faces(), 0.0);
   WorkCounter counter(progress, out.size());
-  for_each_index(out.size(), parallel, counter, [&](std::size_t i) {
-    out[i] = one_face_visibility(mesh, tester, normals, pattern, Face(static_cast<Mesh::size_type>(i)));
+  for_each_index(order.size(), parallel, counter, [&](std::size_t i) {
+    out[order[i]] = one_face_visibility(mesh, tester, normals, pattern, Face(order[i]));
   });
   return out;
 }

@@ -6,6 +6,11 @@
 #include <limits>
 #include <stdexcept>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define MESHQA_AVX_LANES 1
+#endif
+
 #include "meshqa/mesh.h"
 
 namespace meshqa {
@@ -13,7 +18,7 @@ namespace {
 
 using Vec3 = OcclusionTester::Vec3;
 
-constexpr std::uint32_t kLeafSize = 4;
+constexpr std::uint32_t kLeafSize = 8;
 constexpr int kBins = 16;  // candidate split planes per axis and node, plus one
 // Deeper than this, nodes are split at the median, so that no input, however
 // lopsided, makes the tree deeper than kSahDepth + log2(faces) levels.
@@ -52,7 +57,7 @@ double OcclusionTester::Box::area() const {
   return x * y + y * z + z * x;
 }
 
-OcclusionTester::OcclusionTester(const Mesh& mesh) {
+OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel) {
   const std::uint32_t n = static_cast<std::uint32_t>(mesh.number_of_faces());
   std::vector<Triangle> by_face(n);
   std::vector<Vec3> centroids(n);
@@ -70,6 +75,12 @@ OcclusionTester::OcclusionTester(const Mesh& mesh) {
   nodes_.reserve(n == 0 ? 1 : 2 * (n / kLeafSize + 1));
   nodes_.emplace_back();
   build(0, ids, 0, n, centroids, by_face, 0);
+#ifdef MESHQA_AVX_LANES
+  vector_ = kernel == Kernel::Widest && __builtin_cpu_supports("avx");
+#else
+  vector_ = false;
+  (void)kernel;
+#endif
 }
 
 void OcclusionTester::build(std::uint32_t node, std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
@@ -155,21 +166,52 @@ std::uint32_t OcclusionTester::split(std::vector<std::uint32_t>& ids, std::uint3
   return middle;
 }
 
-// Which of `rays` (from one origin) meet a triangle of the leaf, by Möller–Trumbore
-// (barycentric coordinates and distance along the ray); the terms that do not
-// depend on the direction are computed once per triangle.
-std::uint64_t OcclusionTester::leaf_hits(const Node& leaf, const Vec3& origin, const Vec3* directions,
-                                         std::uint64_t rays, std::uint32_t skip) const {
-  std::uint64_t hit = 0;
-  for (std::uint32_t i = leaf.first; i < leaf.first + leaf.count && rays; ++i) {
-    const Triangle& t = triangles_[i];
-    if (t.face == skip) continue;
-    const Vec3 s = sub(origin, t.a);
+// The rays of a packet as coordinate arrays, zero past `count`; 1/direction per
+// axis, where a huge number of either sign stands in for a zero component, which
+// keeps 0·∞ out of the slab test.
+struct OcclusionTester::Packet {
+  Vec3 origin;
+  alignas(32) double direction[3][kPacket] = {};
+  alignas(32) double inverse[3][kPacket] = {};
+
+  Packet(const Vec3& from, const Vec3* directions, int count) : origin(from) {
+    for (int r = 0; r < count; ++r)
+      for (int k = 0; k < 3; ++k) {
+        const double d = directions[r][k];
+        direction[k][r] = d;
+        inverse[k][r] = std::abs(d) > 1e-300 ? 1.0 / d : std::copysign(std::numeric_limits<double>::max(), d);
+      }
+  }
+};
+
+// Which of `rays` enter the box for some t > 0 (slab test), and which meet the
+// triangle, by Möller–Trumbore (barycentric coordinates and distance along the
+// ray); the terms that do not depend on the direction are computed once.
+struct OcclusionTester::ScalarLanes {
+  static std::uint64_t entering(const Node& node, const Packet& packet, std::uint64_t rays) {
+    const Vec3 lo = sub(node.lo, packet.origin), hi = sub(node.hi, packet.origin);
+    std::uint64_t out = 0;
+    for (; rays; rays &= rays - 1) {
+      const int r = __builtin_ctzll(rays);
+      double near = 0, far = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        const double t1 = lo[k] * packet.inverse[k][r], t2 = hi[k] * packet.inverse[k][r];
+        near = std::max(near, std::min(t1, t2));
+        far = std::min(far, std::max(t1, t2));
+      }
+      out |= static_cast<std::uint64_t>(near <= far) << r;
+    }
+    return out;
+  }
+
+  static std::uint64_t hits(const Triangle& t, const Packet& packet, std::uint64_t rays) {
+    const Vec3 s = sub(packet.origin, t.a);
     const Vec3 q = cross(s, t.ab);
     const double along = dot(t.ac, q);
-    for (std::uint64_t left = rays; left; left &= left - 1) {
-      const int r = __builtin_ctzll(left);
-      const Vec3& direction = directions[r];
+    std::uint64_t hit = 0;
+    for (; rays; rays &= rays - 1) {
+      const int r = __builtin_ctzll(rays);
+      const Vec3 direction{packet.direction[0][r], packet.direction[1][r], packet.direction[2][r]};
       const Vec3 p = cross(direction, t.ac);
       const double det = dot(t.ab, p);
       if (det == 0) continue;  // the ray runs parallel to the face
@@ -180,9 +222,93 @@ std::uint64_t OcclusionTester::leaf_hits(const Node& leaf, const Vec3& origin, c
       if (v < 0 || u + v > 1) continue;
       if (along * inverse > 0) hit |= std::uint64_t{1} << r;
     }
-    rays &= ~hit;
+    return hit;
   }
-  return hit;
+};
+
+#ifdef MESHQA_AVX_LANES
+// ScalarLanes' operations, lane by lane in the same order; the comparisons are the
+// negations the scalar code's `continue`s take, NaN included (unordered compares).
+struct OcclusionTester::AvxLanes {
+  static constexpr int kWidth = 4;
+
+  __attribute__((target("avx"))) static std::uint64_t entering(const Node& node, const Packet& packet,
+                                                               std::uint64_t rays) {
+    __m256d lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = _mm256_set1_pd(node.lo[k] - packet.origin[k]);
+      hi[k] = _mm256_set1_pd(node.hi[k] - packet.origin[k]);
+    }
+    std::uint64_t out = 0;
+    for (int first = 0; first < kPacket; first += kWidth) {
+      const std::uint64_t lanes = (rays >> first) & 0xF;
+      if (!lanes) continue;
+      __m256d near = _mm256_setzero_pd(), far = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+      for (int k = 0; k < 3; ++k) {
+        const __m256d inverse = _mm256_load_pd(&packet.inverse[k][first]);
+        const __m256d t1 = _mm256_mul_pd(lo[k], inverse), t2 = _mm256_mul_pd(hi[k], inverse);
+        near = _mm256_max_pd(_mm256_min_pd(t2, t1), near);  // std::max(near, std::min(t1, t2))
+        far = _mm256_min_pd(_mm256_max_pd(t2, t1), far);    // std::min(far, std::max(t1, t2))
+      }
+      const auto inside = static_cast<std::uint64_t>(_mm256_movemask_pd(_mm256_cmp_pd(near, far, _CMP_LE_OQ)));
+      out |= (inside & lanes) << first;
+    }
+    return out;
+  }
+
+  // w·(x, y, z) with the splatted w on the left, as dot(w, ·) multiplies.
+  __attribute__((target("avx"))) static __m256d dot(const __m256d* w, __m256d x, __m256d y, __m256d z) {
+    return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(w[0], x), _mm256_mul_pd(w[1], y)), _mm256_mul_pd(w[2], z));
+  }
+
+  __attribute__((target("avx"))) static std::uint64_t hits(const Triangle& t, const Packet& packet,
+                                                           std::uint64_t rays) {
+    const Vec3 s = sub(packet.origin, t.a);
+    const Vec3 q = cross(s, t.ab);
+    const __m256d along = _mm256_set1_pd(meshqa::dot(t.ac, q));
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    __m256d ab[3], ac[3], sv[3], qv[3];
+    for (int k = 0; k < 3; ++k) {
+      ab[k] = _mm256_set1_pd(t.ab[k]);
+      ac[k] = _mm256_set1_pd(t.ac[k]);
+      sv[k] = _mm256_set1_pd(s[k]);
+      qv[k] = _mm256_set1_pd(q[k]);
+    }
+    std::uint64_t hit = 0;
+    for (int first = 0; first < kPacket; first += kWidth) {
+      const std::uint64_t lanes = (rays >> first) & 0xF;
+      if (!lanes) continue;
+      const __m256d d0 = _mm256_load_pd(&packet.direction[0][first]);
+      const __m256d d1 = _mm256_load_pd(&packet.direction[1][first]);
+      const __m256d d2 = _mm256_load_pd(&packet.direction[2][first]);
+      // p = direction × ac; det = ab·p, u = s·p / det, v = direction·q / det.
+      const __m256d p0 = _mm256_sub_pd(_mm256_mul_pd(d1, ac[2]), _mm256_mul_pd(d2, ac[1]));
+      const __m256d p1 = _mm256_sub_pd(_mm256_mul_pd(d2, ac[0]), _mm256_mul_pd(d0, ac[2]));
+      const __m256d p2 = _mm256_sub_pd(_mm256_mul_pd(d0, ac[1]), _mm256_mul_pd(d1, ac[0]));
+      const __m256d det = dot(ab, p0, p1, p2);
+      const __m256d inverse = _mm256_div_pd(one, det);
+      const __m256d u = _mm256_mul_pd(dot(sv, p0, p1, p2), inverse);
+      // direction·q: the direction on the left, as in dot(direction, q).
+      const __m256d v = _mm256_mul_pd(
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(d0, qv[0]), _mm256_mul_pd(d1, qv[1])), _mm256_mul_pd(d2, qv[2])),
+          inverse);
+      __m256d ok = _mm256_cmp_pd(det, zero, _CMP_NEQ_UQ);
+      ok = _mm256_and_pd(ok, _mm256_cmp_pd(u, zero, _CMP_NLT_UQ));
+      ok = _mm256_and_pd(ok, _mm256_cmp_pd(u, one, _CMP_NGT_UQ));
+      ok = _mm256_and_pd(ok, _mm256_cmp_pd(v, zero, _CMP_NLT_UQ));
+      ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_add_pd(u, v), one, _CMP_NGT_UQ));
+      ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_mul_pd(along, inverse), zero, _CMP_GT_OQ));
+      hit |= (static_cast<std::uint64_t>(_mm256_movemask_pd(ok)) & lanes) << first;
+    }
+    return hit;
+  }
+};
+#endif
+
+std::vector<std::uint32_t> OcclusionTester::faces_in_leaf_order() const {
+  std::vector<std::uint32_t> faces(triangles_.size());
+  for (std::size_t i = 0; i < triangles_.size(); ++i) faces[i] = triangles_[i].face;
+  return faces;
 }
 
 bool OcclusionTester::blocked(const Vec3& origin, const Vec3& direction, std::uint32_t skip) const {
@@ -193,52 +319,41 @@ std::uint64_t OcclusionTester::blocked_rays(const Vec3& origin, const Vec3* dire
                                             std::uint32_t skip) const {
   if (count < 1 || count > kPacket) throw std::invalid_argument("OcclusionTester: 1 to 64 rays per packet");
   if (triangles_.empty()) return 0;
-  // 1/direction per axis, ray after ray; a huge number of either sign stands in for
-  // a zero component, which keeps 0·∞ out of the slab test.
-  double inverse[3][kPacket];
-  for (int r = 0; r < count; ++r)
-    for (int k = 0; k < 3; ++k) {
-      const double huge = std::copysign(std::numeric_limits<double>::max(), directions[r][k]);
-      inverse[k][r] = std::abs(directions[r][k]) > 1e-300 ? 1.0 / directions[r][k] : huge;
-    }
+  const Packet packet(origin, directions, count);
   const std::uint64_t all = count == kPacket ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+#ifdef MESHQA_AVX_LANES
+  if (vector_) return traverse<AvxLanes>(packet, all, skip);
+#endif
+  return traverse<ScalarLanes>(packet, all, skip);
+}
+
+template <class Lanes>
+std::uint64_t OcclusionTester::traverse(const Packet& packet, std::uint64_t all, std::uint32_t skip) const {
   std::uint64_t blocked = 0;
-  // Which of `rays` enter a node's box for some t > 0 (slab test), with the box
-  // taken relative to the shared origin once.
-  auto entering = [&](const Node& node, std::uint64_t rays) {
-    const double lo[3] = {node.lo[0] - origin[0], node.lo[1] - origin[1], node.lo[2] - origin[2]};
-    const double hi[3] = {node.hi[0] - origin[0], node.hi[1] - origin[1], node.hi[2] - origin[2]};
-    std::uint64_t out = 0;
-    for (; rays; rays &= rays - 1) {
-      const int r = __builtin_ctzll(rays);
-      double near = 0, far = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 3; ++k) {
-        const double t1 = lo[k] * inverse[k][r], t2 = hi[k] * inverse[k][r];
-        near = std::max(near, std::min(t1, t2));
-        far = std::min(far, std::max(t1, t2));
-      }
-      out |= static_cast<std::uint64_t>(near <= far) << r;
-    }
-    return out;
-  };
   struct Pending {
     std::uint32_t node;
     std::uint64_t rays;
   };
   Pending stack[kStackSize];
   int top = 0;
-  if (const std::uint64_t rays = entering(nodes_[0], all)) stack[top++] = {0, rays};
+  if (const std::uint64_t rays = Lanes::entering(nodes_[0], packet, all)) stack[top++] = {0, rays};
   while (top > 0) {
     const Pending pending = stack[--top];
-    const std::uint64_t rays = pending.rays & ~blocked;
+    std::uint64_t rays = pending.rays & ~blocked;
     if (!rays) continue;
     const Node& node = nodes_[pending.node];
     if (node.count > 0) {
-      blocked |= leaf_hits(node, origin, directions, rays, skip);
-      if ((blocked & all) == all) break;
+      for (std::uint32_t i = node.first; i < node.first + node.count && rays; ++i) {
+        if (triangles_[i].face == skip) continue;
+        const std::uint64_t hit = Lanes::hits(triangles_[i], packet, rays);
+        blocked |= hit;
+        rays &= ~hit;
+      }
+      if (blocked == all) break;
       continue;
     }
-    const std::uint64_t a = entering(nodes_[node.first], rays), b = entering(nodes_[node.first + 1], rays);
+    const std::uint64_t a = Lanes::entering(nodes_[node.first], packet, rays);
+    const std::uint64_t b = Lanes::entering(nodes_[node.first + 1], packet, rays);
     if (b) stack[top++] = {node.first + 1, b};
     if (a) stack[top++] = {node.first, a};
   }

@@ -17,12 +17,21 @@ class OcclusionTester {
  public:
   using Vec3 = std::array<double, 3>;
 
+  // Which code tests a packet against boxes and triangles: four rays at a time in
+  // AVX lanes where the processor has them, or one ray at a time. Both compute the
+  // same operations in the same order, so they give the same answers.
+  enum class Kernel { Widest, Scalar };
+
   // Indexes every face of the mesh (face indices must be dense: no removed faces).
-  explicit OcclusionTester(const Mesh& mesh);
+  explicit OcclusionTester(const Mesh& mesh, Kernel kernel = Kernel::Widest);
 
   // True when the ray origin + t·direction, t > 0, meets a face other than `skip`.
   // Safe to call from many threads at once.
   bool blocked(const Vec3& origin, const Vec3& direction, std::uint32_t skip) const;
+
+  // The faces in the order of the hierarchy's leaves: rays from faces taken in this
+  // order walk much the same nodes one after another, which keeps them in cache.
+  std::vector<std::uint32_t> faces_in_leaf_order() const;
 
   // The same for up to kPacket rays from one origin at once (bit i for directions[i]),
   // sharing the walk through the hierarchy.
@@ -54,8 +63,13 @@ class OcclusionTester {
   static std::uint32_t split(std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
                              const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face,
                              const Box& centres, bool by_area);
-  std::uint64_t leaf_hits(const Node& leaf, const Vec3& origin, const Vec3* directions, std::uint64_t rays,
-                          std::uint32_t skip) const;
+  struct Packet;       // the rays of one blocked_rays call, laid out for the lanes
+  struct ScalarLanes;  // box and triangle tests, one ray at a time
+  struct AvxLanes;     // the same, four rays at a time
+  template <class Lanes>
+  std::uint64_t traverse(const Packet& packet, std::uint64_t all, std::uint32_t skip) const;
+
+  bool vector_;
 
   std::vector<Node> nodes_;
   std::vector<Triangle> triangles_;  // in leaf order
