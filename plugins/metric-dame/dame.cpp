@@ -133,7 +133,7 @@ double one_face_visibility(const Mesh& mesh, const OcclusionTester& tester, cons
 
 std::vector<double> visibility_from(const Mesh& mesh, const FaceNormals& normals, int directions, bool parallel,
                                     Progress& progress) {
-  const OcclusionTester tester(mesh);
+  const OcclusionTester tester(mesh, OcclusionTester::Kernel::Widest, parallel);
   const auto pattern = hemisphere_directions(directions);
   const std::vector<std::uint32_t> order = tester.faces_in_leaf_order();
   std::vector<double> out(mesh.number_of_faces(), 0.0);

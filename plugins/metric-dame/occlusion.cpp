@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "occlusion.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -19,6 +22,8 @@ namespace {
 using Vec3 = OcclusionTester::Vec3;
 
 constexpr std::uint32_t kLeafSize = 8;
+// Subtrees of more faces than this are built on two threads at once.
+constexpr std::uint32_t kParallelBuild = 4096;
 constexpr int kBins = 16;  // candidate split planes per axis and node, plus one
 // Deeper than this, nodes are split at the median, so that no input, however
 // lopsided, makes the tree deeper than kSahDepth + log2(faces) levels.
@@ -57,7 +62,7 @@ double OcclusionTester::Box::area() const {
   return x * y + y * z + z * x;
 }
 
-OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel) {
+OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel, bool parallel) {
   const std::uint32_t n = static_cast<std::uint32_t>(mesh.number_of_faces());
   std::vector<Triangle> by_face(n);
   std::vector<Vec3> centroids(n);
@@ -74,7 +79,7 @@ OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel) {
   triangles_.reserve(n);
   nodes_.reserve(n == 0 ? 1 : 2 * (n / kLeafSize + 1));
   nodes_.emplace_back();
-  build(0, ids, 0, n, centroids, by_face, 0);
+  lay_out(*draft(ids, 0, n, centroids, by_face, 0, parallel), 0, ids, by_face);
 #ifdef MESHQA_AVX_LANES
   vector_ = kernel == Kernel::Widest && __builtin_cpu_supports("avx");
 #else
@@ -83,27 +88,55 @@ OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel) {
 #endif
 }
 
-void OcclusionTester::build(std::uint32_t node, std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
-                            const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face, int depth) {
-  Box bounds, centres;
+// A node of the tree while it is built: subtrees are built at once on different
+// threads, each on its own range of ids, and then laid out depth first, so the
+// layout is the same as a build on one thread.
+struct OcclusionTester::Draft {
+  Box bounds;
+  std::uint32_t begin = 0, end = 0;
+  std::unique_ptr<Draft> left, right;  // none for a leaf
+};
+
+std::unique_ptr<OcclusionTester::Draft> OcclusionTester::draft(std::vector<std::uint32_t>& ids, std::uint32_t begin,
+                                                               std::uint32_t end, const std::vector<Vec3>& centroids,
+                                                               const std::vector<Triangle>& by_face, int depth,
+                                                               bool parallel) {
+  auto node = std::make_unique<Draft>();
+  node->begin = begin;
+  node->end = end;
+  Box centres;
   for (std::uint32_t i = begin; i < end; ++i) {
-    bounds.add(by_face[ids[i]]);
+    node->bounds.add(by_face[ids[i]]);
     centres.add(centroids[ids[i]]);
   }
-  nodes_[node].lo = bounds.lo;
-  nodes_[node].hi = bounds.hi;
-  if (end - begin <= kLeafSize) {
+  if (end - begin <= kLeafSize) return node;
+  const std::uint32_t middle = split(ids, begin, end, centroids, by_face, centres, depth < kSahDepth);
+  auto left = [&] { node->left = draft(ids, begin, middle, centroids, by_face, depth + 1, parallel); };
+  auto right = [&] { node->right = draft(ids, middle, end, centroids, by_face, depth + 1, parallel); };
+  if (parallel && end - begin > kParallelBuild) {
+    tbb::parallel_invoke(left, right);
+  } else {
+    left();
+    right();
+  }
+  return node;
+}
+
+void OcclusionTester::lay_out(const Draft& draft, std::uint32_t node, const std::vector<std::uint32_t>& ids,
+                              const std::vector<Triangle>& by_face) {
+  nodes_[node].lo = draft.bounds.lo;
+  nodes_[node].hi = draft.bounds.hi;
+  if (!draft.left) {
     nodes_[node].first = static_cast<std::uint32_t>(triangles_.size());
-    nodes_[node].count = end - begin;
-    for (std::uint32_t i = begin; i < end; ++i) triangles_.push_back(by_face[ids[i]]);
+    nodes_[node].count = draft.end - draft.begin;
+    for (std::uint32_t i = draft.begin; i < draft.end; ++i) triangles_.push_back(by_face[ids[i]]);
     return;
   }
-  const std::uint32_t middle = split(ids, begin, end, centroids, by_face, centres, depth < kSahDepth);
   const std::uint32_t left = static_cast<std::uint32_t>(nodes_.size());
   nodes_.resize(nodes_.size() + 2);
   nodes_[node].first = left;
-  build(left, ids, begin, middle, centroids, by_face, depth + 1);
-  build(left + 1, ids, middle, end, centroids, by_face, depth + 1);
+  lay_out(*draft.left, left, ids, by_face);
+  lay_out(*draft.right, left + 1, ids, by_face);
 }
 
 // Where to split ids[begin, end): with `by_area`, the plane, among kBins − 1 per

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "meshqa/mesh_fwd.h"
@@ -22,8 +23,9 @@ class OcclusionTester {
   // same operations in the same order, so they give the same answers.
   enum class Kernel { Widest, Scalar };
 
-  // Indexes every face of the mesh (face indices must be dense: no removed faces).
-  explicit OcclusionTester(const Mesh& mesh, Kernel kernel = Kernel::Widest);
+  // Indexes every face of the mesh (face indices must be dense: no removed faces),
+  // building large subtrees on several threads when `parallel`.
+  explicit OcclusionTester(const Mesh& mesh, Kernel kernel = Kernel::Widest, bool parallel = true);
 
   // True when the ray origin + t·direction, t > 0, meets a face other than `skip`.
   // Safe to call from many threads at once.
@@ -58,8 +60,12 @@ class OcclusionTester {
   };
   static constexpr double kEmptyLo = 1e308;
 
-  void build(std::uint32_t node, std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
-             const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face, int depth);
+  struct Draft;
+  static std::unique_ptr<Draft> draft(std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
+                                      const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face,
+                                      int depth, bool parallel);
+  void lay_out(const Draft& draft, std::uint32_t node, const std::vector<std::uint32_t>& ids,
+               const std::vector<Triangle>& by_face);
   static std::uint32_t split(std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
                              const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face,
                              const Box& centres, bool by_area);
