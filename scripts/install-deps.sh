@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev
   libgtest-dev libgmock-dev
   xvfb xauth libgl1-mesa-dri
+  time                                         # peak memory in scripts/bench-huge.py
   python3 python3-dev pybind11-dev            # the Python module
   python3-numpy python3-pandas python3-scipy python3-matplotlib python3-pytest
   python3-distributed slurm-wlm munge          # sweeps on Dask and Slurm (and their tests)

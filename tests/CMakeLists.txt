@@ -92,6 +92,12 @@ add_test(NAME bench_peers_script
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/bench-peers.py" --runs 1 --samples 20000
     --build "${PROJECT_BINARY_DIR}" --meshqa "$<TARGET_FILE:meshqa>")
 set_tests_properties(bench_peers_script PROPERTIES TIMEOUT 300)
+# The ten-million-face benchmark on a pair of 208,000 faces (one Loop step): it
+# fails when a metric gives no value.
+add_test(NAME bench_huge_script
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/bench-huge.py" --loops 1
+    --build "${PROJECT_BINARY_DIR}" --meshqa "$<TARGET_FILE:meshqa>")
+set_tests_properties(bench_huge_script PROPERTIES TIMEOUT 300)
 
 # Metric values computed independently with numpy from the papers' formulas and
 # the documented definitions, against the CLI's.
