@@ -10,13 +10,21 @@ the 416k-vertex pair are made at run time with meshqa's MEPP Laplacian and CGAL'
 Loop subdivision (the ways MEPP2's inputs were made).
 
     scripts/bench-msdm2.py [--large] [--runs N] [--build DIR] [--meshqa PATH]
+                           [--mepp2 COMMAND [--mepp2-value REGEX]]
 
-The MEPP2 times were taken on a 2-core virtual machine (see below): ratios mean
-something only on that kind of machine, and only within one run of this script.
+Without --mepp2 the MEPP2 column holds its recorded times, taken on a 2-core
+virtual machine (see below): ratios then mean something only on that kind of
+machine. With --mepp2, MEPP2 runs in the same run, taking turns with meshqa: the
+COMMAND is a command line in which {original} and {distorted} stand for the two
+files, e.g. --mepp2 "/opt/mepp2/msdm2_cli {original} {distorted}"; its median
+wall time replaces the recorded one, and --mepp2-value, a regular expression with
+one group, reads its MSDM2 from its output (else the recorded value is shown).
 """
 import argparse
 import json
 import os
+import re
+import shlex
 import statistics
 import subprocess
 import sys
@@ -69,17 +77,28 @@ def make_inputs(meshqa, work, large):
     return pairs
 
 
-def timed(meshqa, reference, distorted, threads, runs):
+def msdm2_command(meshqa, reference, distorted, threads):
     command = [meshqa, "metric", "msdm2", reference, distorted, "--json"]
     if threads:
         command += ["--threads", str(threads)]
-    walls, value = [], None
+    return command
+
+
+def timed_turns(commands, runs):
+    """Runs the commands `runs` times, taking turns: the median wall seconds and last output of each."""
+    walls = [[] for _ in commands]
+    outputs = [None] * len(commands)
     for _ in range(runs):
-        start = time.perf_counter()
-        out = run(command)
-        walls.append(time.perf_counter() - start)
-        value = json.loads(out)["value"]
-    return statistics.median(walls), value
+        for k, command in enumerate(commands):
+            start = time.perf_counter()
+            outputs[k] = run(command)
+            walls[k].append(time.perf_counter() - start)
+    return [statistics.median(w) for w in walls], outputs
+
+
+def mepp2_value(output, pattern):
+    found = re.search(pattern, output) if pattern else None
+    return float(found.group(1)) if found else None
 
 
 def main():
@@ -88,22 +107,35 @@ def main():
     parser.add_argument("--runs", type=int, default=5, help="runs per timing, the median is kept (default 5)")
     parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="build directory (default build/)")
     parser.add_argument("--meshqa", help="the meshqa program (default BUILD/bin/meshqa)")
+    parser.add_argument("--mepp2", help="a command line running MEPP2's msdm2 on {original} and {distorted}")
+    parser.add_argument("--mepp2-value", help="a regular expression whose group 1 is MSDM2 in MEPP2's output")
     args = parser.parse_args()
     meshqa = args.meshqa or os.path.join(args.build, "bin", "meshqa")
     if not os.access(meshqa, os.X_OK):
         sys.exit(f"{meshqa} not found: build meshqa first (scripts/build.sh)")
     pairs = make_inputs(meshqa, os.path.join(args.build, "bench"), args.large)
     cores = len(os.sched_getaffinity(0))  # what TBB uses by default
-    header = ("pair", "meshqa MSDM2", "MEPP2 MSDM2", "difference", "MEPP2 s", "1 thread s", "ratio",
+    mepp2_label = "MEPP2 s (measured)" if args.mepp2 else "MEPP2 s (recorded)"
+    header = ("pair", "meshqa MSDM2", "MEPP2 MSDM2", "difference", mepp2_label, "1 thread s", "ratio",
               f"{cores} threads s", "ratio")
     rows = [header]
     beyond_tolerance = []
     for name, reference, distorted in pairs:
         expected, mepp2_seconds = MEPP2[name]
         runs = 1 if "416k" in name else args.runs
-        one_thread_s, value = timed(meshqa, reference, distorted, 1, runs)
-        all_threads_s, _ = timed(meshqa, reference, distorted, None, runs)
-        rows.append((name, f"{value:.10f}", f"{expected:.10f}", f"{value - expected:+.1e}", f"{mepp2_seconds:g}",
+        commands = [msdm2_command(meshqa, reference, distorted, 1), msdm2_command(meshqa, reference, distorted, None)]
+        if args.mepp2:
+            commands.append([word.format(original=reference, distorted=distorted)
+                             for word in shlex.split(args.mepp2)])
+        seconds, outputs = timed_turns(commands, runs)
+        one_thread_s, all_threads_s = seconds[0], seconds[1]
+        value = json.loads(outputs[0])["value"]
+        if args.mepp2:
+            mepp2_seconds = seconds[2]
+            measured = mepp2_value(outputs[2], args.mepp2_value)
+            if measured is not None:
+                expected = measured
+        rows.append((name, f"{value:.10f}", f"{expected:.10f}", f"{value - expected:+.1e}", f"{mepp2_seconds:.3g}",
                      f"{one_thread_s:.3f}", f"{mepp2_seconds / one_thread_s:.1f}x", f"{all_threads_s:.3f}",
                      f"{mepp2_seconds / all_threads_s:.1f}x"))
         if not abs(value - expected) <= TOLERANCE:
@@ -112,8 +144,11 @@ def main():
     widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
     for row in rows:
         print("  ".join(cell.ljust(width) for cell, width in zip(row, widths)).rstrip())
-    print("meshqa: median wall seconds of the runs (one run for the 416k pair); MEPP2: median of 3 whole-process\n"
-          "runs, CPU seconds of one run for the 416k pair, on a 2-core virtual machine.")
+    if args.mepp2:
+        print("median wall seconds of the runs, meshqa and MEPP2 taking turns (one run for the 416k pair)")
+    else:
+        print("meshqa: median wall seconds of the runs (one run for the 416k pair); MEPP2: recorded, median of 3\n"
+              "whole-process runs, CPU seconds of one run for the 416k pair, on a 2-core virtual machine.")
     if beyond_tolerance:
         sys.exit(f"MSDM2 differs from MEPP2's by more than {TOLERANCE:g} on: {', '.join(beyond_tolerance)}")
 

@@ -28,7 +28,8 @@ recorded ones, labelled as recorded.
     scripts/bench-peers.py [--large] [--runs N] [--samples N] [--build DIR]
                            [--meshqa PATH] [--meshlabserver PATH]
 
-MSDM2 against MEPP2 has its own script, scripts/bench-msdm2.py.
+MSDM2 against MEPP2 has its own script, scripts/bench-msdm2.py (--mepp2 COMMAND runs
+MEPP2 beside it).
 """
 import argparse
 import json

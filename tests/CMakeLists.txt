@@ -87,6 +87,12 @@ add_test(NAME bench_msdm2_script
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/bench-msdm2.py" --runs 1
     --build "${PROJECT_BINARY_DIR}" --meshqa "$<TARGET_FILE:meshqa>")
 set_tests_properties(bench_msdm2_script PROPERTIES TIMEOUT 300)
+# The same with a peer command run in turn (a stand-in that checks both files exist).
+add_test(NAME bench_msdm2_script_with_peer
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/bench-msdm2.py" --runs 1
+    --build "${PROJECT_BINARY_DIR}" --meshqa "$<TARGET_FILE:meshqa>"
+    --mepp2 "test -f {original} -a -f {distorted}")
+set_tests_properties(bench_msdm2_script_with_peer PROPERTIES TIMEOUT 300)
 # Beside MeshLab where meshlabserver is installed, with its recorded figures where not.
 add_test(NAME bench_peers_script
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/bench-peers.py" --runs 1 --samples 20000
