@@ -164,8 +164,21 @@ Sampled sample(const Mesh& mesh, const Tree& target, const SurfaceDistanceParams
 
   std::vector<Vertex> vertices(mesh.vertices().begin(), mesh.vertices().end());
   out.vertex_hits.resize(mesh.num_vertices());
-  for_each_index(vertices.size(), params.parallel, counter,
-                 [&](std::size_t i) { out.vertex_hits[vertices[i].idx()] = closest(target, mesh.point(vertices[i])); });
+  // Block by block, each vertex starting from the previous one's answer: vertices
+  // that are neighbours in the numbering are mostly neighbours on the surface.
+  meshqa::for_each_block(
+      vertices.size(), params.parallel, counter,
+      [&](std::size_t begin, std::size_t end) {
+        const PlainPoint first = plain_point(mesh.point(vertices[begin]));
+        auto hint = closest_point_nearest_first(target, first);
+        out.vertex_hits[vertices[begin].idx()] = hit_of(first, hint);
+        for (std::size_t i = begin + 1; i < end; ++i) {
+          const PlainPoint query = plain_point(mesh.point(vertices[i]));
+          hint = closest_point_nearest_first(target, query, hint);
+          out.vertex_hits[vertices[i].idx()] = hit_of(query, hint);
+        }
+      },
+      kGrain);
   out.vertex_distance.reserve(vertices.size());
   for (Vertex v : vertices) {
     const double d = out.vertex_hits[v.idx()].distance;
