@@ -24,6 +24,7 @@
 #include "meshqa/progress.h"
 #include "nearest_first.h"
 #include "plain_points.h"
+#include "surface_graph.h"
 
 namespace meshqa {
 namespace {
@@ -164,18 +165,20 @@ Sampled sample(const Mesh& mesh, const Tree& target, const SurfaceDistanceParams
 
   std::vector<Vertex> vertices(mesh.vertices().begin(), mesh.vertices().end());
   out.vertex_hits.resize(mesh.num_vertices());
-  // Block by block, each vertex starting from the previous one's answer: vertices
-  // that are neighbours in the numbering are mostly neighbours on the surface.
+  std::vector<Vertex> by_place;
+  for (std::uint32_t i : morton_vertex_order(mesh)) by_place.push_back(vertices[i]);
+  // Block by block along a space-filling curve, each vertex starting from the
+  // previous one's answer, which is then close to its own.
   meshqa::for_each_block(
       vertices.size(), params.parallel, counter,
       [&](std::size_t begin, std::size_t end) {
-        const PlainPoint first = plain_point(mesh.point(vertices[begin]));
+        const PlainPoint first = plain_point(mesh.point(by_place[begin]));
         auto hint = closest_point_nearest_first(target, first);
-        out.vertex_hits[vertices[begin].idx()] = hit_of(first, hint);
+        out.vertex_hits[by_place[begin].idx()] = hit_of(first, hint);
         for (std::size_t i = begin + 1; i < end; ++i) {
-          const PlainPoint query = plain_point(mesh.point(vertices[i]));
+          const PlainPoint query = plain_point(mesh.point(by_place[i]));
           hint = closest_point_nearest_first(target, query, hint);
-          out.vertex_hits[vertices[i].idx()] = hit_of(query, hint);
+          out.vertex_hits[by_place[i].idx()] = hit_of(query, hint);
         }
       },
       kGrain);
