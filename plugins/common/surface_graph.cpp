@@ -48,36 +48,31 @@ std::uint64_t spread_bits(std::uint64_t x) {
   return x;
 }
 
-// A cube of 2^21 cells per side around the mesh, and the Morton code of a point's cell.
-class MortonGrid {
- public:
-  explicit MortonGrid(const Mesh& mesh) {
-    if (mesh.number_of_vertices() == 0) return;
-    const Point& start = mesh.point(*mesh.vertices().begin());
-    for (int k = 0; k < 3; ++k) lo_[k] = hi_[k] = start[k];
-    for (Vertex v : mesh.vertices())
-      for (int k = 0; k < 3; ++k) {
-        lo_[k] = std::min(lo_[k], mesh.point(v)[k]);
-        hi_[k] = std::max(hi_[k], mesh.point(v)[k]);
-      }
-    const double extent = std::max({hi_[0] - lo_[0], hi_[1] - lo_[1], hi_[2] - lo_[2]});
-    scale_ = extent > 0 && std::isfinite(extent) ? kCells / extent : 0.0;
-  }
+}  // namespace
 
-  std::uint64_t key(const Point& p) const {
-    std::uint64_t key = 0;
+MortonGrid::MortonGrid(const Mesh& mesh) {
+  if (mesh.number_of_vertices() == 0) return;
+  const Point& start = mesh.point(*mesh.vertices().begin());
+  for (int k = 0; k < 3; ++k) lo_[k] = hi_[k] = start[k];
+  for (Vertex v : mesh.vertices())
     for (int k = 0; k < 3; ++k) {
-      const double q = (p[k] - lo_[k]) * scale_;
-      key |= spread_bits(static_cast<std::uint64_t>(q >= 0 && q <= kCells ? q : 0.0)) << k;
+      lo_[k] = std::min(lo_[k], mesh.point(v)[k]);
+      hi_[k] = std::max(hi_[k], mesh.point(v)[k]);
     }
-    return key;
-  }
+  const double extent = std::max({hi_[0] - lo_[0], hi_[1] - lo_[1], hi_[2] - lo_[2]});
+  scale_ = extent > 0 && std::isfinite(extent) ? kCells / extent : 0.0;
+}
 
- private:
-  static constexpr double kCells = 2097151.0;  // 2^21 − 1
-  double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
-  double scale_ = 0;
-};
+std::uint64_t MortonGrid::key(const Point& p) const {
+  std::uint64_t key = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double q = (p[k] - lo_[k]) * scale_;
+    key |= spread_bits(static_cast<std::uint64_t>(q >= 0 && q <= kCells ? q : 0.0)) << k;
+  }
+  return key;
+}
+
+namespace {
 
 // Builds the graph with graph vertex i = dense mesh vertex order[i].
 SurfaceGraph build_graph(const Mesh& mesh, std::vector<std::uint32_t> order) {

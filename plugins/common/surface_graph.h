@@ -47,6 +47,19 @@ SurfaceGraph make_surface_graph(const Mesh& mesh);
 // vertex count), so that vertex j of both meshes has the same graph index.
 SurfaceGraph make_surface_graph(const Mesh& mesh, const SurfaceGraph& numbering);
 
+// A cube of 2^21 cells per side around a mesh's vertices, and the Morton code of a
+// point's cell (points outside the cube, and NaN, take cell 0 on that axis).
+class MortonGrid {
+ public:
+  explicit MortonGrid(const Mesh& mesh);
+  std::uint64_t key(const CGAL::Point_3<CGAL::Epick>& p) const;
+
+ private:
+  static constexpr double kCells = 2097151.0;  // 2^21 − 1
+  double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
+  double scale_ = 0;
+};
+
 // Dense vertex indices in the order of the Morton curve of their positions (the
 // numbering make_surface_graph gives the graph).
 std::vector<std::uint32_t> morton_vertex_order(const Mesh& mesh);

@@ -190,17 +190,26 @@ Sampled sample(const Mesh& mesh, const Tree& target, const SurfaceDistanceParams
     if (!mesh.is_isolated(v)) out.acc.add_extreme(d);
   }
 
+  // The samples of a chunk are measured along the Morton curve, each from the
+  // previous one's answer, and added up in the order they were drawn.
+  const MortonGrid grid(mesh);
   std::vector<Point> chunk;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> along;
   std::vector<double> d;
   auto flush = [&] {
+    along.clear();
+    for (std::size_t i = 0; i < chunk.size(); ++i)
+      along.emplace_back(grid.key(chunk[i]), static_cast<std::uint32_t>(i));
+    std::sort(along.begin(), along.end());
     d.resize(chunk.size());
     meshqa::for_each_block(
         chunk.size(), params.parallel, counter,
         [&](std::size_t begin, std::size_t end) {
-          const PlainPoint first = plain_point(chunk[begin]);
+          const PlainPoint first = plain_point(chunk[along[begin].second]);
           auto hint = closest_point_nearest_first(target, first);
-          d[begin] = hit_of(first, hint).distance;
-          for (std::size_t i = begin + 1; i < end; ++i) d[i] = closest_distance(target, chunk[i], hint);
+          d[along[begin].second] = hit_of(first, hint).distance;
+          for (std::size_t i = begin + 1; i < end; ++i)
+            d[along[i].second] = closest_distance(target, chunk[along[i].second], hint);
         },
         kGrain);
     for (double x : d) out.acc.add_face(x);
