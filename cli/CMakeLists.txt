@@ -11,7 +11,7 @@ target_compile_definitions(meshqa_cli_lib PRIVATE
 meshqa_set_warnings(meshqa_cli_lib)
 meshqa_use_pch(meshqa_cli_lib)
 
-add_executable(meshqa main.cpp huge_pages.cpp)
+add_executable(meshqa main.cpp allocation.cpp)
 target_link_libraries(meshqa PRIVATE meshqa_cli_lib)
 target_compile_definitions(meshqa PRIVATE MESHQA_VERSION="${PROJECT_VERSION}")
 meshqa_set_warnings(meshqa)

@@ -27,6 +27,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -40,19 +41,29 @@ TIME = "/usr/bin/time"
 def timed(command, timeout=None):
     """Runs command under /usr/bin/time -v: (seconds, peak MiB, stdout, error or None)."""
     start = time.perf_counter()
+    # A session of its own, so that a timeout stops the program and not only `time`.
+    child = subprocess.Popen([TIME, "-v"] + command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             start_new_session=True)
     try:
-        done = subprocess.run([TIME, "-v"] + command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                              timeout=timeout)
+        out, err = child.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
-        return time.perf_counter() - start, None, "", f"stopped after {timeout} s"
+        os.killpg(child.pid, signal.SIGKILL)
+        child.communicate()
+        return time.perf_counter() - start, None, "", f"stopped after {timeout:g} s"
     seconds = time.perf_counter() - start
-    peak = re.search(r"Maximum resident set size \(kbytes\): (\d+)", done.stderr)
+    peak = re.search(r"Maximum resident set size \(kbytes\): (\d+)", err)
     peak_mib = int(peak.group(1)) / 1024 if peak else None
     error = None
-    if done.returncode != 0:
-        reasons = [l for l in done.stderr.splitlines() if "meshqa" in l and "error" in l]
-        error = f"exit {done.returncode}: " + (reasons[-1] if reasons else done.stderr.strip()[-300:])
-    return seconds, peak_mib, done.stdout, error
+    if child.returncode != 0:
+        # The program's own last words, before time's report.
+        report = err.find("\tCommand being timed")
+        own = [l for l in (err[:report] if report >= 0 else err).splitlines()
+               if l.strip() and not l.startswith("Command terminated by signal")]
+        killed = re.search(r"Command terminated by signal (\d+)", err)
+        error = f"exit {child.returncode}" + (f" (signal {killed.group(1)})" if killed else "")
+        if own:
+            error += ": " + own[-1]
+    return seconds, peak_mib, out, error
 
 
 def make_pair(meshqa, work, loops):
@@ -104,10 +115,9 @@ def metric_row(meshqa, metric, ref, dist, threads, timeout):
     return [metric, f"{seconds:.1f}", peak_label, f"{value}" + (f" ({notes})" if notes else "")]
 
 
-def print_table(table):
-    widths = [max(len(r[k]) for r in table) for k in range(len(table[0]) - 1)]
-    for r in table:
-        print("  ".join([c.ljust(w) for c, w in zip(r, widths)] + [r[-1]]).rstrip())
+def print_row(row):
+    """One row as soon as it is known, so that a long run shows its results as it goes."""
+    print(f"{row[0]:<18}  {row[1]:>7}  {row[2]:>8}  {row[3]}", flush=True)
 
 
 def main():
@@ -128,16 +138,19 @@ def main():
     work = args.work or tempfile.mkdtemp(prefix="meshqa-huge-")
     os.makedirs(work, exist_ok=True)
     try:
-        ref, dist, table = make_pair(meshqa, work, args.loops)
-        table.insert(0, ["step", "wall s", "peak MiB", "value / notes"])
-        table.append(load_row(meshqa, ref))
-        for metric in (args.metrics.split(",") if args.metrics else metric_ids(meshqa)):
-            table.append(metric_row(meshqa, metric, ref, dist, args.threads, args.timeout))
-            print(f"  {metric}: {table[-1][1]} s", file=sys.stderr, flush=True)
         print(f"armadillo after {args.loops} Loop subdivisions against its Laplacian copy; "
-              f"metrics with {args.threads} threads, whole processes, both loads included")
-        print_table(table)
-        if any(r[-1].startswith("no value") for r in table):
+              f"metrics with {args.threads} threads, whole processes, both loads included", flush=True)
+        print_row(["step", "wall s", "peak MiB", "value / notes"])
+        ref, dist, rows = make_pair(meshqa, work, args.loops)
+        rows.append(load_row(meshqa, ref))
+        for row in rows:
+            print_row(row)
+        failed = False
+        for metric in (args.metrics.split(",") if args.metrics else metric_ids(meshqa)):
+            row = metric_row(meshqa, metric, ref, dist, args.threads, args.timeout)
+            print_row(row)
+            failed = failed or row[-1].startswith("no value")
+        if failed:
             sys.exit(1)
     finally:
         if not args.work:

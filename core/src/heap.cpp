@@ -10,6 +10,9 @@
 // Measured on the armadillo f0.3 pair: 0.24 → 0.18 s on 2 threads, 0.40 → 0.31 s
 // on one. Peak memory: 137 → 140 MB on a 104k-vertex pair, 1.42 → 1.39 GB on a
 // 1.25M-vertex pair.
+// Larger arrays are mapped on their own; the CLI marks those too (advise_huge_pages
+// from its operator new). On a ten-million-face mesh, whose vertex, halfedge and
+// face arrays are hundreds of megabytes each, that took loading from 6.0 to 3.6 s.
 #include "meshqa/heap.h"
 
 #include <malloc.h>
@@ -58,6 +61,14 @@ void prepare_heap() {
   // (Free memory above the threshold, at the top of the heap, is still given back.)
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * kHugeStretch));
   reserve_huge_stretch();
+}
+
+void advise_huge_pages(void* block, std::size_t size) {
+  const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(block) & (kHugePage - 1);
+  const std::size_t skip = misalignment == 0 ? 0 : kHugePage - misalignment;
+  if (size <= skip) return;
+  const std::size_t whole = (size - skip) & ~(kHugePage - 1);
+  if (whole > 0) madvise(static_cast<char*>(block) + skip, whole, MADV_HUGEPAGE);
 }
 
 }  // namespace meshqa
