@@ -41,7 +41,7 @@ TIME = "/usr/bin/time"
 def timed(command, timeout=None):
     """Runs command under /usr/bin/time -v: (seconds, peak MiB, stdout, error or None)."""
     start = time.perf_counter()
-    # A session of its own, so that a timeout stops the program and not only `time`.
+    # A process group of its own, so that a timeout stops the program and not only `time`.
     child = subprocess.Popen([TIME, "-v"] + command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                              start_new_session=True)
     try:
