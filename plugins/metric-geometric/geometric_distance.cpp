@@ -93,12 +93,24 @@ Hit closest_near(const Tree& tree, const Mesh& target, const Point& p, Face near
   return hit_of(query, closest_point_nearest_first(tree, query, hint));
 }
 
-// The distance from a hint, which becomes this query's answer: face samples come
-// face by face, so each one's answer is close to the next one's.
-double closest_distance(const Tree& tree, const Point& p, Tree::Point_and_primitive_id& hint) {
-  const PlainPoint query = plain_point(p);
-  hint = closest_point_nearest_first(tree, query, hint);
-  return hit_of(query, hint).distance;
+// Queries point_of(0 .. n-1) block by block, each from the previous query's answer
+// as its hint (so consecutive points should be close), and reports report(i, hit).
+template <class PointOf, class Report>
+void chained_queries(const Tree& tree, std::size_t n, bool parallel, WorkCounter& counter, const PointOf& point_of,
+                     const Report& report) {
+  meshqa::for_each_block(
+      n, parallel, counter,
+      [&](std::size_t begin, std::size_t end) {
+        const PlainPoint first = plain_point(point_of(begin));
+        auto hint = closest_point_nearest_first(tree, first);
+        report(begin, hit_of(first, hint));
+        for (std::size_t i = begin + 1; i < end; ++i) {
+          const PlainPoint query = plain_point(point_of(i));
+          hint = closest_point_nearest_first(tree, query, hint);
+          report(i, hit_of(query, hint));
+        }
+      },
+      kGrain);
 }
 
 // Runs a and b, at once when parallel.
@@ -167,21 +179,10 @@ Sampled sample(const Mesh& mesh, const Tree& target, const SurfaceDistanceParams
   out.vertex_hits.resize(mesh.num_vertices());
   std::vector<Vertex> by_place;
   for (std::uint32_t i : morton_vertex_order(mesh)) by_place.push_back(vertices[i]);
-  // Block by block along a space-filling curve, each vertex starting from the
-  // previous one's answer, which is then close to its own.
-  meshqa::for_each_block(
-      vertices.size(), params.parallel, counter,
-      [&](std::size_t begin, std::size_t end) {
-        const PlainPoint first = plain_point(mesh.point(by_place[begin]));
-        auto hint = closest_point_nearest_first(target, first);
-        out.vertex_hits[by_place[begin].idx()] = hit_of(first, hint);
-        for (std::size_t i = begin + 1; i < end; ++i) {
-          const PlainPoint query = plain_point(mesh.point(by_place[i]));
-          hint = closest_point_nearest_first(target, query, hint);
-          out.vertex_hits[by_place[i].idx()] = hit_of(query, hint);
-        }
-      },
-      kGrain);
+  // Along a space-filling curve, so that each vertex's hint is near.
+  chained_queries(
+      target, by_place.size(), params.parallel, counter, [&](std::size_t i) { return mesh.point(by_place[i]); },
+      [&](std::size_t i, const Hit& hit) { out.vertex_hits[by_place[i].idx()] = hit; });
   out.vertex_distance.reserve(vertices.size());
   for (Vertex v : vertices) {
     const double d = out.vertex_hits[v.idx()].distance;
@@ -202,16 +203,9 @@ Sampled sample(const Mesh& mesh, const Tree& target, const SurfaceDistanceParams
       along.emplace_back(grid.key(chunk[i]), static_cast<std::uint32_t>(i));
     std::sort(along.begin(), along.end());
     d.resize(chunk.size());
-    meshqa::for_each_block(
-        chunk.size(), params.parallel, counter,
-        [&](std::size_t begin, std::size_t end) {
-          const PlainPoint first = plain_point(chunk[along[begin].second]);
-          auto hint = closest_point_nearest_first(target, first);
-          d[along[begin].second] = hit_of(first, hint).distance;
-          for (std::size_t i = begin + 1; i < end; ++i)
-            d[along[i].second] = closest_distance(target, chunk[along[i].second], hint);
-        },
-        kGrain);
+    chained_queries(
+        target, chunk.size(), params.parallel, counter, [&](std::size_t i) { return chunk[along[i].second]; },
+        [&](std::size_t i, const Hit& hit) { d[along[i].second] = hit.distance; });
     for (double x : d) out.acc.add_face(x);
     chunk.clear();
   };

@@ -43,8 +43,8 @@ struct Scratch {
   WalkBuffers walk;
   Samples reference, distorted;
   std::vector<double> reference_weight, distorted_weight;
-  std::vector<std::uint32_t> reference_pair, distorted_pair;
   RankPairing pairing;
+  std::vector<std::uint32_t> pair;  // of one half of the covariance at a time
 };
 
 // One sample per walked edge, as MEPP: the end vertex when it is inside the ball,
@@ -97,7 +97,8 @@ Moments weighted_moments(const Samples& samples, const std::vector<double>& w) {
 // Σ w_i (x_i − mean_from)(y_{pair(i)} − mean_to) / Σ w_i over the samples of `from`,
 // each paired with a sample of `to` by MEPP's rank-window matching.
 double half_covariance(const Samples& from, const std::vector<double>& w, double mean_from, const Samples& to,
-                       double mean_to, Scratch& s, std::vector<std::uint32_t>& pair) {
+                       double mean_to, Scratch& s) {
+  std::vector<std::uint32_t>& pair = s.pair;
   s.pairing.pair(from.at, to.at, pair);
   double sw = 0, sum = 0;
   for (std::size_t i = 0; i < from.size(); ++i) {
@@ -125,10 +126,9 @@ double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma,
   // MEPP weights both halves of the covariance by the distance to the distorted
   // mesh's vertex.
   gaussian_weights(s.reference, f.distorted.position(v), sigma, s.reference_weight);
-  const double cov =
-      (half_covariance(s.reference, s.reference_weight, x.mean, s.distorted, y.mean, s, s.reference_pair) +
-       half_covariance(s.distorted, s.distorted_weight, y.mean, s.reference, x.mean, s, s.distorted_pair)) /
-      2;
+  const double cov = (half_covariance(s.reference, s.reference_weight, x.mean, s.distorted, y.mean, s) +
+                      half_covariance(s.distorted, s.distorted_weight, y.mean, s.reference, x.mean, s)) /
+                     2;
   // σxσy as √(σx²σy²): the same value, and exactly the covariance for identical windows.
   const double sxy = std::sqrt(x.variance * y.variance);
   const double luminance = std::abs(x.mean - y.mean) / (std::max(x.mean, y.mean) + 1);
