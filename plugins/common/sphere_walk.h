@@ -189,6 +189,12 @@ void walk_nested_balls(const SurfaceGraph& graph, std::uint32_t centre, const do
   level[centre] = 0;
   buffers.stack(0).push_back(centre);
   NestedEdge step;
+  // The neighbours of a vertex are measured a chunk at a time without branches
+  // (which edges point outward and which balls hold the far end are as good as
+  // random), then the walked ones are visited in slot order.
+  constexpr std::uint32_t kChunk = 32;
+  double edge[kChunk][3];
+  int inside[kChunk];
   for (int k = 0; k < count; ++k) {
     std::vector<std::uint32_t>& stack = buffers.stack(k);
     while (!stack.empty()) {
@@ -200,24 +206,38 @@ void walk_nested_balls(const SurfaceGraph& graph, std::uint32_t centre, const do
       step.rel[0] = p[0] - o[0], step.rel[1] = p[1] - o[1], step.rel[2] = p[2] - o[2];
       step.from = v;
       step.from_ball = k;
-      for (std::uint32_t s = graph.first[v], end = graph.first[v + 1]; s != end; ++s) {
-        const std::uint32_t w = graph.neighbour[s];
-        const double* q = graph.position(w);
-        step.edge[0] = q[0] - p[0], step.edge[1] = q[1] - p[1], step.edge[2] = q[2] - p[2];
-        if (outward_only && v != centre && !(detail::dot3(step.edge, step.rel) > 0.0)) continue;
-        const double to_centre[3] = {q[0] - o[0], q[1] - o[1], q[2] - o[2]};
-        const double d2 = detail::dot3(to_centre, to_centre);
-        int inside = k;
-        while (inside < count && !(d2 <= r2[inside])) ++inside;
-        step.to = w;
-        step.slot = s;
-        step.to_ball = inside;
-        on_edge(static_cast<const NestedEdge&>(step));
-        if (inside == count) continue;
-        if (seen[w] != stamp || inside < level[w]) {
-          seen[w] = stamp;
-          level[w] = static_cast<std::uint8_t>(inside);
-          buffers.stack(inside).push_back(w);
+      const bool every_edge = !outward_only || v == centre;
+      for (std::uint32_t chunk = graph.first[v], end = graph.first[v + 1]; chunk < end; chunk += kChunk) {
+        const std::uint32_t size = end - chunk < kChunk ? end - chunk : kChunk;
+        std::uint32_t walked = 0;
+        for (std::uint32_t j = 0; j < size; ++j) {
+          const double* q = graph.position(graph.neighbour[chunk + j]);
+          double* e = edge[j];
+          e[0] = q[0] - p[0], e[1] = q[1] - p[1], e[2] = q[2] - p[2];
+          const bool outward = every_edge | (detail::dot3(e, step.rel) > 0.0);
+          const double to_centre[3] = {q[0] - o[0], q[1] - o[1], q[2] - o[2]};
+          const double d2 = detail::dot3(to_centre, to_centre);
+          // The balls that do not hold the far end are those below its smallest one.
+          int in = k;
+          for (int b = k; b < count; ++b) in += !(d2 <= r2[b]);
+          inside[j] = in;
+          walked |= static_cast<std::uint32_t>(outward) << j;
+        }
+        for (; walked != 0; walked &= walked - 1) {
+          const int j = __builtin_ctz(walked);
+          const std::uint32_t s = chunk + static_cast<std::uint32_t>(j);
+          const std::uint32_t w = graph.neighbour[s];
+          step.edge[0] = edge[j][0], step.edge[1] = edge[j][1], step.edge[2] = edge[j][2];
+          step.to = w;
+          step.slot = s;
+          step.to_ball = inside[j];
+          on_edge(static_cast<const NestedEdge&>(step));
+          if (inside[j] == count) continue;
+          if (seen[w] != stamp || inside[j] < level[w]) {
+            seen[w] = stamp;
+            level[w] = static_cast<std::uint8_t>(inside[j]);
+            buffers.stack(inside[j]).push_back(w);
+          }
         }
       }
     }
