@@ -309,10 +309,28 @@ struct Sample {
 
 using Window = std::vector<Sample>;
 
-// The fields of every scale, on the walked mesh's graph vertices.
-struct ScaleFields {
-  std::vector<double> own;      // curvature of the walked mesh
-  std::vector<double> matched;  // curvature of the other mesh at the matched points
+// What the windows read of each walked vertex, side by side in one row (the walks
+// go from vertex to vertex): its matched point, then at every scale its own
+// curvature and the other mesh's curvature at the matched point.
+class WindowFields {
+ public:
+  WindowFields(const Matching& matching, const std::vector<std::vector<double>>& own,
+               const std::vector<std::vector<double>>& matched)
+      : stride_(3 + 2 * own.size()), data_(stride_ * matching.corner.size()) {
+    for (std::size_t v = 0; v < matching.corner.size(); ++v) {
+      double* row = &data_[stride_ * v];
+      for (int c = 0; c < 3; ++c) row[c] = matching.xyz[3 * v + static_cast<std::size_t>(c)];
+      for (std::size_t k = 0; k < own.size(); ++k) row[3 + 2 * k] = own[k][v], row[4 + 2 * k] = matched[k][v];
+    }
+  }
+  const double* row(std::uint32_t v) const { return &data_[stride_ * v]; }
+  static const double* match(const double* row) { return row; }
+  static double own(const double* row, int scale) { return row[3 + 2 * scale]; }
+  static double matched(const double* row, int scale) { return row[4 + 2 * scale]; }
+
+ private:
+  std::size_t stride_;
+  std::vector<double> data_;
 };
 
 struct Scratch {
@@ -323,8 +341,7 @@ struct Scratch {
 
 struct WindowInputs {
   const SurfaceGraph& graph;
-  const Matching& matching;
-  const std::vector<ScaleFields>& scales;
+  const WindowFields& fields;
   const std::vector<double>& radii;  // window radius of each scale, ascending
 };
 
@@ -336,24 +353,28 @@ void collect_windows(const WindowInputs& in, std::uint32_t v, Scratch& s) {
   s.windows.resize(in.radii.size());
   for (Window& w : s.windows) w.clear();
   const double* centre = in.graph.position(v);
-  const double* centre_match = &in.matching.xyz[3 * static_cast<std::size_t>(v)];
-  auto match_of = [&](std::uint32_t u) { return &in.matching.xyz[3 * static_cast<std::size_t>(u)]; };
+  const double* centre_match = WindowFields::match(in.fields.row(v));
   auto on_vertex = [&](std::uint32_t u, int level) {
+    const double* row = in.fields.row(u);
     const double d1 = squared_distance3(in.graph.position(u), centre);
-    const double d2 = squared_distance3(match_of(u), centre_match);
-    for (int k = level; k < count; ++k) s.windows[k].push_back({in.scales[k].own[u], d1, in.scales[k].matched[u], d2});
+    const double d2 = squared_distance3(WindowFields::match(row), centre_match);
+    for (int k = level; k < count; ++k)
+      s.windows[k].push_back({WindowFields::own(row, k), d1, WindowFields::matched(row, k), d2});
   };
   auto on_edge = [&](const NestedEdge& e) {
+    if (e.from_ball == e.to_ball) return;
     const double* p = in.graph.position(e.from);
-    const double* q = match_of(e.from);
-    const double* q_to = match_of(e.to);
+    const double* from = in.fields.row(e.from);
+    const double* to = in.fields.row(e.to);
+    const double* q = WindowFields::match(from);
+    const double* q_to = WindowFields::match(to);
     for (int k = e.from_ball; k < e.to_ball; ++k) {
       const double t = exit_fraction(e, in.radii[k] * in.radii[k]);
       const double point[3] = {p[0] + t * e.edge[0], p[1] + t * e.edge[1], p[2] + t * e.edge[2]};
       const double match[3] = {q[0] + t * (q_to[0] - q[0]), q[1] + t * (q_to[1] - q[1]), q[2] + t * (q_to[2] - q[2])};
-      const ScaleFields& f = in.scales[k];
-      s.windows[k].push_back({(1 - t) * f.own[e.from] + t * f.own[e.to], squared_distance3(point, centre),
-                              (1 - t) * f.matched[e.from] + t * f.matched[e.to],
+      s.windows[k].push_back({(1 - t) * WindowFields::own(from, k) + t * WindowFields::own(to, k),
+                              squared_distance3(point, centre),
+                              (1 - t) * WindowFields::matched(from, k) + t * WindowFields::matched(to, k),
                               squared_distance3(match, centre_match)});
     }
   };
@@ -460,17 +481,18 @@ DirectionResult one_direction(const Mesh& walked, const SurfaceGraph& walked_gra
       match_onto(walked, walked_graph, target, target_graph, *prepared.tree, params.ties, progress);
   prepared.tree.reset();
 
-  std::vector<ScaleFields> fields(factors.size());
+  std::vector<std::vector<double>> matched(factors.size());
   std::vector<double> window_radii;
   for (std::size_t i = 0; i < factors.size(); ++i) {
-    fields[i].own = std::move(prepared.curvatures.walked[i]);
-    fields[i].matched = read_at_matches(matching, prepared.curvatures.target[i]);
+    matched[i] = read_at_matches(matching, prepared.curvatures.target[i]);
     window_radii.push_back(factors[i] * kWindowPerCurvatureRadius * maxdim);
   }
+  const WindowFields fields(matching, prepared.curvatures.walked, matched);
   prepared.curvatures = {};
+  matched = {};
   progress.set_stage("local statistics", span.at(0.2), span.at(1));
   DirectionResult out;
-  out.local = local_scores({walked_graph, matching, fields, window_radii}, progress);
+  out.local = local_scores({walked_graph, fields, window_radii}, progress);
   // An isolated vertex (no edge) is no part of the surface: its window holds only
   // itself and it would score the curvature it lacks, so that a mesh compared with
   // itself scored above 0. It scores 0 and is left out of the pooling.
