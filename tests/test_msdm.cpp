@@ -3,10 +3,14 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "curvature.h"
+#include "exp_lanes.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
 #include "meshqa/progress.h"
@@ -501,6 +505,81 @@ TEST(MsdmPairing, DistancesBeyondTheDoubleRangeStillPairWithinTheWindow) {
     RankPairing(kernel).pair(from, to, pair);
     EXPECT_EQ(pair, pair_by_scan(from, to)) << "kernel " << static_cast<int>(kernel);
   }
+}
+
+// Distance in units in the last place between two finite non-negative doubles (their
+// bit patterns count up with their values, subnormals included).
+std::int64_t ulps_apart(double a, double b) {
+  std::int64_t ia, ib;
+  std::memcpy(&ia, &a, sizeof a);
+  std::memcpy(&ib, &b, sizeof b);
+  return ia > ib ? ia - ib : ib - ia;
+}
+
+std::vector<double> exponents_to_try(std::mt19937& random) {
+  std::vector<double> x;
+  std::uniform_real_distribution<double> whole(-745.1, 709.7), weights(-4, 0), small(-1e-6, 1e-6);
+  for (int i = 0; i < 100000; ++i) x.push_back(whole(random));
+  for (int i = 0; i < 100000; ++i) x.push_back(weights(random));  // the windows' Gaussian weights
+  for (int i = 0; i < 1000; ++i) x.push_back(small(random));
+  for (double edge : {-745.13, -745.0, -708.4, -708.3, -1.0, 1.0, 0.5 * std::log(2.0), 709.0, 709.78})
+    x.push_back(edge);
+  return x;
+}
+
+TEST(ExpLanes, WithinTwoUnitsInTheLastPlaceOfLibm) {
+  std::mt19937 random(5);
+  const std::vector<double> x = exponents_to_try(random);
+  std::vector<double> y(x.size());
+  for (auto kernel : {ExpKernel::Widest, ExpKernel::Sse2, ExpKernel::Scalar}) {
+    exp_lanes(x.data(), y.data(), x.size(), kernel);
+    std::int64_t worst = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, ulps_apart(y[i], std::exp(x[i])));
+    // libm's exp is within about half a unit of the exact value, and so is this one
+    // on these values (1 measured).
+    EXPECT_LE(worst, 1) << "kernel " << static_cast<int>(kernel);
+  }
+}
+
+TEST(ExpLanes, SpecialValues) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> x = {0.0, -0.0, inf, -inf, nan, 710.0, 1e308, -746.0, -1e308, 709.78, -745.0};
+  for (auto kernel : {ExpKernel::Widest, ExpKernel::Sse2, ExpKernel::Scalar}) {
+    std::vector<double> y(x.size());
+    exp_lanes(x.data(), y.data(), x.size(), kernel);
+    EXPECT_EQ(y[0], 1.0);
+    EXPECT_EQ(y[1], 1.0);
+    EXPECT_EQ(y[2], inf);
+    EXPECT_EQ(y[3], 0.0);
+    EXPECT_TRUE(std::isnan(y[4]));
+    EXPECT_EQ(y[5], inf);
+    EXPECT_EQ(y[6], inf);
+    EXPECT_EQ(y[7], 0.0);
+    EXPECT_EQ(y[8], 0.0);
+    EXPECT_TRUE(std::isfinite(y[9]) && y[9] > 1.7e308);
+    EXPECT_GT(y[10], 0.0);  // a subnormal
+    EXPECT_LT(y[10], 1e-323);
+  }
+}
+
+TEST(ExpLanes, EveryKernelGivesTheSameBits) {
+  std::mt19937 random(9);
+  const std::vector<double> all = exponents_to_try(random);
+  // Lengths that leave every possible tail after the vector groups, and in place.
+  for (std::size_t n = 0; n < 40; ++n) {
+    const std::vector<double> x(all.begin() + static_cast<std::ptrdiff_t>(1000 * n),
+                                all.begin() + static_cast<std::ptrdiff_t>(1000 * n + n));
+    std::vector<double> widest(n), sse2(n), scalar(x);
+    exp_lanes(x.data(), widest.data(), n, ExpKernel::Widest);
+    exp_lanes(x.data(), sse2.data(), n, ExpKernel::Sse2);
+    exp_lanes(scalar.data(), scalar.data(), n, ExpKernel::Scalar);
+    EXPECT_EQ(0, std::memcmp(widest.data(), scalar.data(), n * sizeof(double))) << n;
+    EXPECT_EQ(0, std::memcmp(sse2.data(), scalar.data(), n * sizeof(double))) << n;
+  }
+  std::vector<double> widest(all.size()), scalar(all.size());
+  exp_lanes(all.data(), widest.data(), all.size(), ExpKernel::Widest);
+  exp_lanes(all.data(), scalar.data(), all.size(), ExpKernel::Scalar);
+  EXPECT_EQ(0, std::memcmp(widest.data(), scalar.data(), all.size() * sizeof(double)));
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 # Building blocks shared by several plugins, one place each: dense indices, the
-# 1-ring adjacency and face normals (geometry); the umbrella-operator smoothing of the
-# laplacian and taubin filters, which 3DWPM2 also uses (smoothing); the flat surface
-# graph, the sphere-clipped neighbourhood walk and the normal-cycle curvature tensor of
-# MSDM and MSDM2 (curvature).
-add_library(meshqa_geometry STATIC geometry.cpp unit_scale.cpp)
+# 1-ring adjacency, face normals and the exponential in vector lanes (geometry); the
+# umbrella-operator smoothing of the laplacian and taubin filters, which 3DWPM2 also
+# uses (smoothing); the flat surface graph, the sphere-clipped neighbourhood walk and
+# the normal-cycle curvature tensor of MSDM and MSDM2 (curvature).
+add_library(meshqa_geometry STATIC geometry.cpp unit_scale.cpp exp_lanes.cpp)
 add_library(meshqa_smoothing STATIC smoothing.cpp)
 add_library(meshqa_curvature STATIC surface_graph.cpp curvature.cpp)
 foreach(lib meshqa_geometry meshqa_smoothing meshqa_curvature)
@@ -14,3 +14,6 @@ endforeach()
 target_link_libraries(meshqa_geometry PUBLIC meshqa::core)
 target_link_libraries(meshqa_smoothing PUBLIC meshqa_geometry TBB::tbb)
 target_link_libraries(meshqa_curvature PUBLIC meshqa_geometry TBB::tbb)
+# The exponential's vector lanes and its scalar code round alike only without
+# contraction into FMA; its flags differ from the precompiled header's.
+set_source_files_properties(exp_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)

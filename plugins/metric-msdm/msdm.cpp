@@ -11,6 +11,7 @@
 #include <string>
 
 #include "curvature.h"
+#include "exp_lanes.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
@@ -71,8 +72,9 @@ void gaussian_weights(const Samples& samples, const double* centre, double sigma
   w.resize(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const double d[3] = {p.x[i] - centre[0], p.y[i] - centre[1], p.z[i] - centre[2]};
-    w[i] = std::exp(-(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * k);
+    w[i] = -(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * k;
   }
+  exp_lanes(w.data(), w.data(), w.size());
 }
 
 struct Moments {

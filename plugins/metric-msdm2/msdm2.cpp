@@ -19,6 +19,7 @@
 #include <unordered_map>
 
 #include "curvature.h"
+#include "exp_lanes.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
@@ -389,12 +390,13 @@ double window_score(const Window& win, double sigma, Scratch& s) {
   const std::size_t n = win.size();
   s.w1.resize(n);
   s.w2.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.w1[i] = -win[i].own_d2 * k, s.w2[i] = -win[i].matched_d2 * k;
+  exp_lanes(s.w1.data(), s.w1.data(), n);
+  exp_lanes(s.w2.data(), s.w2.data(), n);
   double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double w1 = std::exp(-win[i].own_d2 * k), w2 = std::exp(-win[i].matched_d2 * k);
-    s.w1[i] = w1, s.w2[i] = w2;
-    sw1 += w1, m1 += w1 * win[i].own;
-    sw2 += w2, m2 += w2 * win[i].matched;
+    sw1 += s.w1[i], m1 += s.w1[i] * win[i].own;
+    sw2 += s.w2[i], m2 += s.w2[i] * win[i].matched;
   }
   m1 /= sw1, m2 /= sw2;
   double v1 = 0, v2 = 0, cov = 0;

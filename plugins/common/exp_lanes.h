@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// e^x over arrays, several values at a time in vector lanes, for the Gaussian
+// weights of the MSDM windows (libm's exp, one call per value, was an eighth of
+// their time). In its own translation unit, compiled without contracted
+// multiply-adds (see CMakeLists.txt), so that every instruction set computes the
+// same bits: a metric's value does not depend on the processor it runs on.
+#pragma once
+
+#include <cstddef>
+
+namespace meshqa {
+
+// Which code computes: the widest vector unit of this processor, or a narrower one
+// (all give the same bits; tests compare them).
+enum class ExpKernel { Widest, Sse2, Scalar };
+
+// y[i] = e^x[i] for i < n (y may be x): within 2 units in the last place of the
+// correctly rounded value, e^0 = 1 exactly, +∞ above 709.78, 0 below −745.13, NaN
+// for NaN.
+void exp_lanes(const double* x, double* y, std::size_t n, ExpKernel kernel = ExpKernel::Widest);
+
+}  // namespace meshqa
