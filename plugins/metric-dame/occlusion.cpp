@@ -262,6 +262,8 @@ struct OcclusionTester::ScalarLanes {
 #ifdef MESHQA_AVX_LANES
 // ScalarLanes' operations, lane by lane in the same order; the comparisons are the
 // negations the scalar code's `continue`s take, NaN included (unordered compares).
+// Only the groups of four that hold a ray still walking are computed: a node is
+// entered by few rays of the packet, and a test per group mispredicted often.
 struct OcclusionTester::AvxLanes {
   static constexpr int kWidth = 4;
 
@@ -273,9 +275,10 @@ struct OcclusionTester::AvxLanes {
       hi[k] = _mm256_set1_pd(node.hi[k] - packet.origin[k]);
     }
     std::uint64_t out = 0;
-    for (int first = 0; first < kPacket; first += kWidth) {
+    for (std::uint64_t left = rays; left != 0;) {
+      const int first = __builtin_ctzll(left) & ~(kWidth - 1);
       const std::uint64_t lanes = (rays >> first) & 0xF;
-      if (!lanes) continue;
+      left &= ~(std::uint64_t{0xF} << first);
       __m256d near = _mm256_setzero_pd(), far = _mm256_set1_pd(std::numeric_limits<double>::infinity());
       for (int k = 0; k < 3; ++k) {
         const __m256d inverse = _mm256_load_pd(&packet.inverse[k][first]);
@@ -308,9 +311,10 @@ struct OcclusionTester::AvxLanes {
       qv[k] = _mm256_set1_pd(q[k]);
     }
     std::uint64_t hit = 0;
-    for (int first = 0; first < kPacket; first += kWidth) {
+    for (std::uint64_t left = rays; left != 0;) {
+      const int first = __builtin_ctzll(left) & ~(kWidth - 1);
       const std::uint64_t lanes = (rays >> first) & 0xF;
-      if (!lanes) continue;
+      left &= ~(std::uint64_t{0xF} << first);
       const __m256d d0 = _mm256_load_pd(&packet.direction[0][first]);
       const __m256d d1 = _mm256_load_pd(&packet.direction[1][first]);
       const __m256d d2 = _mm256_load_pd(&packet.direction[2][first]);
