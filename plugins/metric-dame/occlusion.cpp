@@ -359,13 +359,16 @@ std::uint64_t OcclusionTester::blocked_rays(const Vec3& origin, const Vec3* dire
   const Packet packet(origin, directions, count);
   const std::uint64_t all = count == kPacket ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
 #ifdef MESHQA_AVX_LANES
-  if (vector_) return traverse<AvxLanes>(packet, all, skip);
+  if (vector_) return traverse_avx(packet, all, skip);
 #endif
   return traverse<ScalarLanes>(packet, all, skip);
 }
 
+// Always inlined, so that in traverse_avx the lanes' AVX tests inline too: called
+// across the change of target, each test paid a call and a vzeroupper.
 template <class Lanes>
-std::uint64_t OcclusionTester::traverse(const Packet& packet, std::uint64_t all, std::uint32_t skip) const {
+inline __attribute__((always_inline)) std::uint64_t OcclusionTester::traverse(const Packet& packet, std::uint64_t all,
+                                                                              std::uint32_t skip) const {
   std::uint64_t blocked = 0;
   struct Pending {
     std::uint32_t node;
@@ -396,5 +399,12 @@ std::uint64_t OcclusionTester::traverse(const Packet& packet, std::uint64_t all,
   }
   return blocked;
 }
+
+#ifdef MESHQA_AVX_LANES
+__attribute__((target("avx"))) std::uint64_t OcclusionTester::traverse_avx(const Packet& packet, std::uint64_t all,
+                                                                           std::uint32_t skip) const {
+  return traverse<AvxLanes>(packet, all, skip);
+}
+#endif
 
 }  // namespace meshqa

@@ -74,6 +74,7 @@ class OcclusionTester {
   struct AvxLanes;     // the same, four rays at a time
   template <class Lanes>
   std::uint64_t traverse(const Packet& packet, std::uint64_t all, std::uint32_t skip) const;
+  std::uint64_t traverse_avx(const Packet& packet, std::uint64_t all, std::uint32_t skip) const;
 
   bool vector_;
 
