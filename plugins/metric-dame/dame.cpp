@@ -89,6 +89,32 @@ double angle_change(double a, double b) {
   return d > kPi ? 2.0 * kPi - d : d;
 }
 
+// The same directions, each run of four (the width of the occlusion test's vector
+// lanes) made of neighbours: a lowest one left, then the three nearest to it. The
+// rays of a packet that enter a node of the hierarchy are mostly neighbours, so
+// they then share a few runs and the tests skip the others. The order changes no
+// visibility: it counts the rays that escape.
+std::vector<std::array<double, 3>> grouped_by_neighbourhood(std::vector<std::array<double, 3>> left) {
+  std::vector<std::array<double, 3>> out;
+  out.reserve(left.size());
+  auto cosine = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  while (!left.empty()) {
+    auto lowest = std::min_element(left.begin(), left.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
+    const std::array<double, 3> seed = *lowest;
+    left.erase(lowest);
+    out.push_back(seed);
+    for (int k = 1; k < 4 && !left.empty(); ++k) {
+      auto nearest = std::max_element(left.begin(), left.end(),
+                                      [&](const auto& a, const auto& b) { return cosine(a, seed) < cosine(b, seed); });
+      out.push_back(*nearest);
+      left.erase(nearest);
+    }
+  }
+  return out;
+}
+
 // Directions spread evenly over the unit hemisphere z > 0 (equal solid angle per
 // direction: z uniform in (0, 1), longitudes on the golden-angle spiral).
 std::vector<std::array<double, 3>> hemisphere_directions(int count) {
@@ -99,7 +125,7 @@ std::vector<std::array<double, 3>> hemisphere_directions(int count) {
     const double r = std::sqrt(1.0 - z * z);
     out[static_cast<std::size_t>(i)] = {r * std::cos(i * golden_angle), r * std::sin(i * golden_angle), z};
   }
-  return out;
+  return grouped_by_neighbourhood(out);
 }
 
 OcclusionTester::Vec3 coords(const Vector& v) { return {v.x(), v.y(), v.z()}; }
