@@ -394,7 +394,13 @@ inline __attribute__((always_inline)) std::uint64_t OcclusionTester::traverse(co
     }
     const std::uint64_t a = Lanes::entering(nodes_[node.first], packet, rays);
     const std::uint64_t b = Lanes::entering(nodes_[node.first + 1], packet, rays);
-    if (b) stack[top++] = {node.first + 1, b};
+    if (b) {
+      // Its turn comes after a's subtree: asking for what it will read now hides the wait.
+      const Node& later = nodes_[node.first + 1];
+      __builtin_prefetch(later.count == 0 ? static_cast<const void*>(&nodes_[later.first])
+                                          : static_cast<const void*>(&triangles_[later.first]));
+      stack[top++] = {node.first + 1, b};
+    }
     if (a) stack[top++] = {node.first, a};
   }
   return blocked;
