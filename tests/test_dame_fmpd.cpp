@@ -207,6 +207,42 @@ TEST(DameOcclusion, AgreesWithTestingEveryTriangle) {
   }
 }
 
+// On a closed convex mesh around the origin, the ray from a face's centroid to
+// another face's meets that face, and the ray away from the origin meets none.
+void expect_rays_in_blocked_and_out_free(const Mesh& convex) {
+  const OcclusionTester tester(convex);
+  std::vector<Point> centroids;
+  for (Face f : convex.faces()) {
+    const Halfedge h = convex.halfedge(f);
+    centroids.push_back(CGAL::centroid(convex.point(convex.source(h)), convex.point(convex.target(h)),
+                                       convex.point(convex.target(convex.next(h)))));
+  }
+  for (std::uint32_t f = 0; f < centroids.size(); ++f) {
+    const Point& c = centroids[f];
+    const Point& other = centroids[(f + 1) % centroids.size()];
+    const OcclusionTester::Vec3 origin{c.x(), c.y(), c.z()},
+        in{other.x() - c.x(), other.y() - c.y(), other.z() - c.z()};
+    EXPECT_TRUE(tester.blocked(origin, in, f)) << "face " << f;
+    EXPECT_FALSE(tester.blocked(origin, origin, f)) << "face " << f;
+  }
+}
+
+TEST(DameOcclusion, SmallTrees) {
+  // A tetrahedron is one leaf under the root; an icosahedron a few.
+  Mesh tetrahedron;
+  const Vertex v[4] = {tetrahedron.add_vertex(Point(1, 1, 1)), tetrahedron.add_vertex(Point(1, -1, -1)),
+                       tetrahedron.add_vertex(Point(-1, 1, -1)), tetrahedron.add_vertex(Point(-1, -1, 1))};
+  tetrahedron.add_face(v[0], v[1], v[2]);
+  tetrahedron.add_face(v[0], v[3], v[1]);
+  tetrahedron.add_face(v[0], v[2], v[3]);
+  tetrahedron.add_face(v[1], v[3], v[2]);
+  ASSERT_EQ(tetrahedron.number_of_faces(), 4u);
+  expect_rays_in_blocked_and_out_free(tetrahedron);
+  expect_rays_in_blocked_and_out_free(test::sphere(0));
+  // No faces: nothing blocks.
+  EXPECT_FALSE(OcclusionTester(Mesh()).blocked({0, 0, 0}, {1, 0, 0}, 0));
+}
+
 TEST(Dame, DihedralAngleOfAFoldIsTheFoldAngle) {
   for (double fold : {0.3, 1.2, kPi - 0.05}) {
     const DihedralAngles ridge = oriented_dihedral_angles(folded_pair(fold));

@@ -28,8 +28,8 @@ constexpr int kBins = 16;  // candidate split planes per axis and node, plus one
 // Deeper than this, nodes are split at the median, so that no input, however
 // lopsided, makes the tree deeper than kSahDepth + log2(faces) levels.
 constexpr int kSahDepth = 48;
-// The traversal keeps one pending sibling per level.
-constexpr int kStackSize = kSahDepth + 64;
+// The traversal keeps up to three pending siblings per level.
+constexpr int kStackSize = 3 * (kSahDepth + 64) + 1;
 
 Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -77,9 +77,10 @@ OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel, bool parallel)
   std::vector<std::uint32_t> ids(n);
   for (std::uint32_t i = 0; i < n; ++i) ids[i] = i;
   triangles_.reserve(n);
-  nodes_.reserve(n == 0 ? 1 : 2 * (n / kLeafSize + 1));
-  nodes_.emplace_back();
-  lay_out(*draft(ids, 0, n, centroids, by_face, 0, parallel), 0, ids, by_face);
+  nodes_.reserve(n / kLeafSize + 1);
+  nodes_.emplace_back();  // the root; without faces it has no children
+  if (n > 0) lay_out(*draft(ids, 0, n, centroids, by_face, 0, parallel), 0, ids, by_face);
+  nodes_.shrink_to_fit();
 #ifdef MESHQA_AVX_LANES
   vector_ = kernel == Kernel::Widest && __builtin_cpu_supports("avx");
 #else
@@ -122,21 +123,41 @@ std::unique_ptr<OcclusionTester::Draft> OcclusionTester::draft(std::vector<std::
   return node;
 }
 
+// Node `node` takes the draft's children, and in place of the inner child with the
+// largest box its two children, until it has four or only leaves; the subtrees
+// below are laid out depth first, so that leaf order follows the tree. A draft
+// that is a leaf (a mesh of a few faces) becomes the root's only child.
 void OcclusionTester::lay_out(const Draft& draft, std::uint32_t node, const std::vector<std::uint32_t>& ids,
                               const std::vector<Triangle>& by_face) {
-  nodes_[node].lo = draft.bounds.lo;
-  nodes_[node].hi = draft.bounds.hi;
-  if (!draft.left) {
-    nodes_[node].first = static_cast<std::uint32_t>(triangles_.size());
-    nodes_[node].count = draft.end - draft.begin;
-    for (std::uint32_t i = draft.begin; i < draft.end; ++i) triangles_.push_back(by_face[ids[i]]);
-    return;
+  std::vector<const Draft*> children;
+  if (draft.left)
+    children = {draft.left.get(), draft.right.get()};
+  else
+    children = {&draft};
+  while (children.size() < static_cast<std::size_t>(kWidth)) {
+    int widest = -1;
+    for (int c = 0; c < static_cast<int>(children.size()); ++c)
+      if (children[c]->left && (widest < 0 || children[c]->bounds.area() > children[widest]->bounds.area())) widest = c;
+    if (widest < 0) break;
+    const Draft* split = children[widest];
+    children[widest] = split->left.get();
+    children.insert(children.begin() + widest + 1, split->right.get());
   }
-  const std::uint32_t left = static_cast<std::uint32_t>(nodes_.size());
-  nodes_.resize(nodes_.size() + 2);
-  nodes_[node].first = left;
-  lay_out(*draft.left, left, ids, by_face);
-  lay_out(*draft.right, left + 1, ids, by_face);
+  nodes_[node].children = static_cast<int>(children.size());
+  for (int c = 0; c < static_cast<int>(children.size()); ++c) {
+    const Draft& child = *children[c];
+    for (int k = 0; k < 3; ++k) nodes_[node].lo[k][c] = child.bounds.lo[k], nodes_[node].hi[k][c] = child.bounds.hi[k];
+    if (!child.left) {
+      nodes_[node].first[c] = static_cast<std::uint32_t>(triangles_.size());
+      nodes_[node].count[c] = child.end - child.begin;
+      for (std::uint32_t i = child.begin; i < child.end; ++i) triangles_.push_back(by_face[ids[i]]);
+      continue;
+    }
+    const auto below = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.emplace_back();
+    nodes_[node].first[c] = below;
+    lay_out(child, below, ids, by_face);
+  }
 }
 
 // Where to split ids[begin, end): with `by_area`, the plane, among kBins − 1 per
@@ -221,8 +242,9 @@ struct OcclusionTester::Packet {
 // triangle, by Möller–Trumbore (barycentric coordinates and distance along the
 // ray); the terms that do not depend on the direction are computed once.
 struct OcclusionTester::ScalarLanes {
-  static std::uint64_t entering(const Node& node, const Packet& packet, std::uint64_t rays) {
-    const Vec3 lo = sub(node.lo, packet.origin), hi = sub(node.hi, packet.origin);
+  static std::uint64_t entering(const Node& node, int child, const Packet& packet, std::uint64_t rays) {
+    const Vec3 lo = sub({node.lo[0][child], node.lo[1][child], node.lo[2][child]}, packet.origin);
+    const Vec3 hi = sub({node.hi[0][child], node.hi[1][child], node.hi[2][child]}, packet.origin);
     std::uint64_t out = 0;
     for (; rays; rays &= rays - 1) {
       const int r = __builtin_ctzll(rays);
@@ -267,12 +289,12 @@ struct OcclusionTester::ScalarLanes {
 struct OcclusionTester::AvxLanes {
   static constexpr int kWidth = 4;
 
-  __attribute__((target("avx"))) static std::uint64_t entering(const Node& node, const Packet& packet,
+  __attribute__((target("avx"))) static std::uint64_t entering(const Node& node, int child, const Packet& packet,
                                                                std::uint64_t rays) {
     __m256d lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
-      lo[k] = _mm256_set1_pd(node.lo[k] - packet.origin[k]);
-      hi[k] = _mm256_set1_pd(node.hi[k] - packet.origin[k]);
+      lo[k] = _mm256_set1_pd(node.lo[k][child] - packet.origin[k]);
+      hi[k] = _mm256_set1_pd(node.hi[k][child] - packet.origin[k]);
     }
     std::uint64_t out = 0;
     for (std::uint64_t left = rays; left != 0;) {
@@ -366,42 +388,47 @@ std::uint64_t OcclusionTester::blocked_rays(const Vec3& origin, const Vec3* dire
 
 // Always inlined, so that in traverse_avx the lanes' AVX tests inline too: called
 // across the change of target, each test paid a call and a vzeroupper.
+// What a stacked child's visit will read first: its node, or its first triangles.
+void OcclusionTester::prefetch_child(const Node& node, int child) const {
+  __builtin_prefetch(node.count[child] == 0 ? static_cast<const void*>(&nodes_[node.first[child]])
+                                            : static_cast<const void*>(&triangles_[node.first[child]]));
+}
+
+// Always inlined, so that in traverse_avx the lanes' AVX tests inline too: called
+// across the change of target, each test paid a call and a vzeroupper.
 template <class Lanes>
 inline __attribute__((always_inline)) std::uint64_t OcclusionTester::traverse(const Packet& packet, std::uint64_t all,
                                                                               std::uint32_t skip) const {
   std::uint64_t blocked = 0;
   struct Pending {
-    std::uint32_t node;
+    std::uint32_t first, count;  // as Node's, for the child
     std::uint64_t rays;
   };
   Pending stack[kStackSize];
   int top = 0;
-  if (const std::uint64_t rays = Lanes::entering(nodes_[0], packet, all)) stack[top++] = {0, rays};
+  stack[top++] = {0, 0, all};  // the root
   while (top > 0) {
     const Pending pending = stack[--top];
     std::uint64_t rays = pending.rays & ~blocked;
     if (!rays) continue;
-    const Node& node = nodes_[pending.node];
-    if (node.count > 0) {
-      for (std::uint32_t i = node.first; i < node.first + node.count && rays; ++i) {
-        if (triangles_[i].face == skip) continue;
-        const std::uint64_t hit = Lanes::hits(triangles_[i], packet, rays);
-        blocked |= hit;
-        rays &= ~hit;
-      }
-      if (blocked == all) break;
+    if (pending.count == 0) {
+      // The children that rays enter, stacked so that the first is visited first;
+      // what they will read is asked for from memory now, to overlap the waits.
+      const Node& node = nodes_[pending.first];
+      for (int c = node.children - 1; c >= 0; --c)
+        if (const std::uint64_t entered = Lanes::entering(node, c, packet, rays)) {
+          prefetch_child(node, c);
+          stack[top++] = {node.first[c], node.count[c], entered};
+        }
       continue;
     }
-    const std::uint64_t a = Lanes::entering(nodes_[node.first], packet, rays);
-    const std::uint64_t b = Lanes::entering(nodes_[node.first + 1], packet, rays);
-    if (b) {
-      // Its turn comes after a's subtree: asking for what it will read now hides the wait.
-      const Node& later = nodes_[node.first + 1];
-      __builtin_prefetch(later.count == 0 ? static_cast<const void*>(&nodes_[later.first])
-                                          : static_cast<const void*>(&triangles_[later.first]));
-      stack[top++] = {node.first + 1, b};
+    for (std::uint32_t i = pending.first; i < pending.first + pending.count && rays; ++i) {
+      if (triangles_[i].face == skip) continue;
+      const std::uint64_t hit = Lanes::hits(triangles_[i], packet, rays);
+      blocked |= hit;
+      rays &= ~hit;
     }
-    if (a) stack[top++] = {node.first, a};
+    if (blocked == all) break;
   }
   return blocked;
 }

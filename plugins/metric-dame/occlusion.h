@@ -41,10 +41,14 @@ class OcclusionTester {
   std::uint64_t blocked_rays(const Vec3& origin, const Vec3* directions, int count, std::uint32_t skip) const;
 
  private:
-  struct Node {
-    Vec3 lo, hi;
-    std::uint32_t first = 0;  // leaf: first triangle in leaf order; inner: index of the left child
-    std::uint32_t count = 0;  // triangles in a leaf, 0 for an inner node (right child = left + 1)
+  // Up to four children side by side, their boxes as coordinate arrays: one visit
+  // tests all of them, and they arrive from memory together.
+  static constexpr int kWidth = 4;
+  struct alignas(64) Node {
+    double lo[3][kWidth], hi[3][kWidth];
+    std::uint32_t first[kWidth] = {};  // leaf child: its first triangle in leaf order; inner child: its node
+    std::uint32_t count[kWidth] = {};  // triangles of a leaf child, 0 for an inner child
+    int children = 0;
   };
   struct Triangle {
     Vec3 a, ab, ac;  // a corner and the two sides from it
@@ -66,6 +70,7 @@ class OcclusionTester {
                                       int depth, bool parallel);
   void lay_out(const Draft& draft, std::uint32_t node, const std::vector<std::uint32_t>& ids,
                const std::vector<Triangle>& by_face);
+  void prefetch_child(const Node& node, int child) const;
   static std::uint32_t split(std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
                              const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face,
                              const Box& centres, bool by_area);
