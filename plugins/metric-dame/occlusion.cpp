@@ -79,7 +79,10 @@ OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel, bool parallel)
   triangles_.reserve(n);
   nodes_.reserve(n / kLeafSize + 1);
   nodes_.emplace_back();  // the root; without faces it has no children
-  if (n > 0) lay_out(*draft(ids, 0, n, centroids, by_face, 0, parallel), 0, ids, by_face);
+  // The bounds of each face, once: the build merges them at every level.
+  std::vector<Box> bounds(n);
+  for (std::uint32_t i = 0; i < n; ++i) bounds[i].add(by_face[i]);
+  if (n > 0) lay_out(*draft(ids, 0, n, centroids, bounds, 0, parallel), 0, ids, by_face);
   nodes_.shrink_to_fit();
 #ifdef MESHQA_AVX_LANES
   vector_ = kernel == Kernel::Widest && __builtin_cpu_supports("avx");
@@ -100,20 +103,20 @@ struct OcclusionTester::Draft {
 
 std::unique_ptr<OcclusionTester::Draft> OcclusionTester::draft(std::vector<std::uint32_t>& ids, std::uint32_t begin,
                                                                std::uint32_t end, const std::vector<Vec3>& centroids,
-                                                               const std::vector<Triangle>& by_face, int depth,
+                                                               const std::vector<Box>& bounds, int depth,
                                                                bool parallel) {
   auto node = std::make_unique<Draft>();
   node->begin = begin;
   node->end = end;
   Box centres;
   for (std::uint32_t i = begin; i < end; ++i) {
-    node->bounds.add(by_face[ids[i]]);
+    node->bounds.merge(bounds[ids[i]]);
     centres.add(centroids[ids[i]]);
   }
   if (end - begin <= kLeafSize) return node;
-  const std::uint32_t middle = split(ids, begin, end, centroids, by_face, centres, depth < kSahDepth);
-  auto left = [&] { node->left = draft(ids, begin, middle, centroids, by_face, depth + 1, parallel); };
-  auto right = [&] { node->right = draft(ids, middle, end, centroids, by_face, depth + 1, parallel); };
+  const std::uint32_t middle = split(ids, begin, end, centroids, bounds, centres, depth < kSahDepth);
+  auto left = [&] { node->left = draft(ids, begin, middle, centroids, bounds, depth + 1, parallel); };
+  auto right = [&] { node->right = draft(ids, middle, end, centroids, bounds, depth + 1, parallel); };
   if (parallel && end - begin > kParallelBuild) {
     tbb::parallel_invoke(left, right);
   } else {
@@ -166,7 +169,7 @@ void OcclusionTester::lay_out(const Draft& draft, std::uint32_t node, const std:
 // plane separates anything, the median along the longest axis. Any split gives the
 // same answers, only faster or slower: a ray is blocked if any triangle meets it.
 std::uint32_t OcclusionTester::split(std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
-                                     const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face,
+                                     const std::vector<Vec3>& centroids, const std::vector<Box>& bounds,
                                      const Box& centres, bool by_area) {
   auto bin_of = [&](std::uint32_t id, int axis) {
     const double extent = centres.hi[axis] - centres.lo[axis];
@@ -181,7 +184,7 @@ std::uint32_t OcclusionTester::split(std::vector<std::uint32_t>& ids, std::uint3
     std::uint32_t counts[kBins] = {};
     for (std::uint32_t i = begin; i < end; ++i) {
       const int b = bin_of(ids[i], axis);
-      boxes[b].add(by_face[ids[i]]);
+      boxes[b].merge(bounds[ids[i]]);
       ++counts[b];
     }
     double right_area[kBins] = {};

@@ -66,14 +66,14 @@ class OcclusionTester {
 
   struct Draft;
   static std::unique_ptr<Draft> draft(std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
-                                      const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face,
-                                      int depth, bool parallel);
+                                      const std::vector<Vec3>& centroids, const std::vector<Box>& bounds, int depth,
+                                      bool parallel);
   void lay_out(const Draft& draft, std::uint32_t node, const std::vector<std::uint32_t>& ids,
                const std::vector<Triangle>& by_face);
   void prefetch_child(const Node& node, int child) const;
   static std::uint32_t split(std::vector<std::uint32_t>& ids, std::uint32_t begin, std::uint32_t end,
-                             const std::vector<Vec3>& centroids, const std::vector<Triangle>& by_face,
-                             const Box& centres, bool by_area);
+                             const std::vector<Vec3>& centroids, const std::vector<Box>& bounds, const Box& centres,
+                             bool by_area);
   struct Packet;       // the rays of one blocked_rays call, laid out for the lanes
   struct ScalarLanes;  // box and triangle tests, one ray at a time
   struct AvxLanes;     // the same, four rays at a time
