@@ -488,7 +488,8 @@ TEST(MsdmPairing, MatchesAPlainScanForEveryWindowShape) {
   for (const auto& [from_size, to_size] : sizes)
     for (int round = 0; round < 5; ++round) {
       const SamplePoints from = grid_points(from_size, random), to = grid_points(to_size, random);
-      for (auto kernel : {RankPairing::Kernel::Widest, RankPairing::Kernel::Sse2, RankPairing::Kernel::Scalar}) {
+      for (auto kernel : {RankPairing::Kernel::Widest, RankPairing::Kernel::Avx, RankPairing::Kernel::Sse2,
+                          RankPairing::Kernel::Scalar}) {
         RankPairing(kernel).pair(from, to, pair);
         EXPECT_EQ(pair, pair_by_scan(from, to))
             << from_size << " against " << to_size << ", kernel " << static_cast<int>(kernel);
@@ -501,7 +502,8 @@ TEST(MsdmPairing, DistancesBeyondTheDoubleRangeStillPairWithinTheWindow) {
   // Squared distances overflow to +∞: every candidate ties, and the lowest rank wins.
   const SamplePoints from = grid_points(70, random, 1e300), to = grid_points(50, random, -1e300);
   std::vector<std::uint32_t> pair;
-  for (auto kernel : {RankPairing::Kernel::Widest, RankPairing::Kernel::Sse2, RankPairing::Kernel::Scalar}) {
+  for (auto kernel : {RankPairing::Kernel::Widest, RankPairing::Kernel::Avx, RankPairing::Kernel::Sse2,
+                      RankPairing::Kernel::Scalar}) {
     RankPairing(kernel).pair(from, to, pair);
     EXPECT_EQ(pair, pair_by_scan(from, to)) << "kernel " << static_cast<int>(kernel);
   }

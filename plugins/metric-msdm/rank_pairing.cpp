@@ -16,7 +16,8 @@
 namespace meshqa {
 namespace {
 
-constexpr std::size_t kGroup = 8;  // queries per step of the kernels
+constexpr std::size_t kGroup = 8;       // queries per step of the AVX and SSE2 kernels
+constexpr std::size_t kWideGroup = 16;  // queries per step of the AVX-512 kernel
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Window {
@@ -89,6 +90,49 @@ __attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from,
   return i;
 }
 
+// The AVX kernel's steps on registers of eight lanes, then the AVX kernel for the
+// last group of eight. (GCC 12's AVX-512 min and conversion intrinsics start from an
+// undefined register and warn about it.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+__attribute__((target("avx512f"))) std::size_t offsets_avx512(const SamplePoints& from, const SamplePoints& padded,
+                                                              std::size_t begin, std::size_t end, std::size_t gap,
+                                                              std::uint32_t* offset) {
+  const std::size_t span = 4 * gap + 1;
+  const __m512d one = _mm512_set1_pd(1.0), infinity = _mm512_set1_pd(kInfinity);
+  std::size_t i = begin;
+  for (; i + kWideGroup <= end; i += kWideGroup) {
+    const double *tx = &padded.x[i], *ty = &padded.y[i], *tz = &padded.z[i];
+    const __m512d ax = _mm512_loadu_pd(&from.x[i]), ay = _mm512_loadu_pd(&from.y[i]), az = _mm512_loadu_pd(&from.z[i]);
+    const __m512d bx = _mm512_loadu_pd(&from.x[i + 8]), by = _mm512_loadu_pd(&from.y[i + 8]),
+                  bz = _mm512_loadu_pd(&from.z[i + 8]);
+    __m512d best_a = infinity, best_b = infinity, at_a = _mm512_setzero_pd(), at_b = _mm512_setzero_pd();
+    __m512d t = _mm512_setzero_pd();
+    for (std::size_t k = 0; k < span; ++k, t = _mm512_add_pd(t, one)) {
+      const __m512d dxa = _mm512_sub_pd(_mm512_loadu_pd(tx + k), ax);
+      const __m512d dya = _mm512_sub_pd(_mm512_loadu_pd(ty + k), ay);
+      const __m512d dza = _mm512_sub_pd(_mm512_loadu_pd(tz + k), az);
+      const __m512d dxb = _mm512_sub_pd(_mm512_loadu_pd(tx + k + 8), bx);
+      const __m512d dyb = _mm512_sub_pd(_mm512_loadu_pd(ty + k + 8), by);
+      const __m512d dzb = _mm512_sub_pd(_mm512_loadu_pd(tz + k + 8), bz);
+      const __m512d da =
+          _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dxa, dxa), _mm512_mul_pd(dya, dya)), _mm512_mul_pd(dza, dza));
+      const __m512d db =
+          _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dxb, dxb), _mm512_mul_pd(dyb, dyb)), _mm512_mul_pd(dzb, dzb));
+      const __mmask8 closer_a = _mm512_cmp_pd_mask(da, best_a, _CMP_LT_OQ);
+      const __mmask8 closer_b = _mm512_cmp_pd_mask(db, best_b, _CMP_LT_OQ);
+      best_a = _mm512_min_pd(da, best_a);
+      best_b = _mm512_min_pd(db, best_b);
+      at_a = _mm512_mask_mov_pd(at_a, closer_a, t);
+      at_b = _mm512_mask_mov_pd(at_b, closer_b, t);
+    }
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i), _mm512_cvttpd_epi32(at_a));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i + 8), _mm512_cvttpd_epi32(at_b));
+  }
+  return offsets_avx(from, padded, i, end, gap, offset);
+}
+#pragma GCC diagnostic pop
+
 std::size_t offsets_sse2(const SamplePoints& from, const SamplePoints& padded, std::size_t begin, std::size_t end,
                          std::size_t gap, std::uint32_t* offset) {
   const std::size_t span = 4 * gap + 1;
@@ -129,8 +173,10 @@ std::size_t offsets_sse2(const SamplePoints& from, const SamplePoints& padded, s
 std::size_t window_offsets(RankPairing::Kernel kernel, const SamplePoints& from, const SamplePoints& padded,
                            std::size_t begin, std::size_t end, std::size_t gap, std::uint32_t* offset) {
 #ifdef MESHQA_X86_KERNELS
-  static const bool avx = __builtin_cpu_supports("avx");
-  if (kernel == RankPairing::Kernel::Widest && avx) return offsets_avx(from, padded, begin, end, gap, offset);
+  static const bool avx = __builtin_cpu_supports("avx"), avx512 = __builtin_cpu_supports("avx512f");
+  if (kernel == RankPairing::Kernel::Widest && avx512) return offsets_avx512(from, padded, begin, end, gap, offset);
+  if ((kernel == RankPairing::Kernel::Widest || kernel == RankPairing::Kernel::Avx) && avx)
+    return offsets_avx(from, padded, begin, end, gap, offset);
   if (kernel != RankPairing::Kernel::Scalar) return offsets_sse2(from, padded, begin, end, gap, offset);
 #endif
   (void)kernel, (void)from, (void)padded, (void)end, (void)gap, (void)offset;
@@ -152,10 +198,10 @@ void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::ve
   const std::size_t gap = n > to.size() ? n - to.size() : to.size() - n;
   pair.resize(n);
   // Padded rank i is rank i − 2g of `to`, where query i's window starts; the kernels
-  // read up to 4g + kGroup ranks past the last query.
-  pad(to.x, 2 * gap, 4 * gap + kGroup, padded_.x);
-  pad(to.y, 2 * gap, 4 * gap + kGroup, padded_.y);
-  pad(to.z, 2 * gap, 4 * gap + kGroup, padded_.z);
+  // read up to 4g + kWideGroup ranks past the last query.
+  pad(to.x, 2 * gap, 4 * gap + kWideGroup, padded_.x);
+  pad(to.y, 2 * gap, 4 * gap + kWideGroup, padded_.y);
+  pad(to.z, 2 * gap, 4 * gap + kWideGroup, padded_.z);
   const std::size_t done = window_offsets(kernel_, from, padded_, 0, n, gap, pair.data());
   for (std::size_t i = 0; i < done; ++i) {
     // Queries past last + 2g see only padding, and MEPP clips their window to the

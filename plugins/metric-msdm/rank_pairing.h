@@ -23,9 +23,10 @@ struct SamplePoints {
 // instruction set pairs alike. Keeps its scratch: use one per thread.
 class RankPairing {
  public:
-  // Which code pairs the windows: the widest vector unit of this processor, or a
-  // narrower one (all give the same pairs; tests compare them).
-  enum class Kernel { Widest, Sse2, Scalar };
+  // Which code pairs the windows: the widest vector unit of this processor
+  // (AVX-512, AVX or SSE2), or a narrower one where the processor has it (all give
+  // the same pairs; tests compare them).
+  enum class Kernel { Widest, Avx, Sse2, Scalar };
   explicit RankPairing(Kernel kernel = Kernel::Widest) : kernel_(kernel) {}
 
   // `to` must not be empty.
