@@ -533,7 +533,7 @@ TEST(ExpLanes, WithinTwoUnitsInTheLastPlaceOfLibm) {
   std::mt19937 random(5);
   const std::vector<double> x = exponents_to_try(random);
   std::vector<double> y(x.size());
-  for (auto kernel : {ExpKernel::Widest, ExpKernel::Sse2, ExpKernel::Scalar}) {
+  for (auto kernel : {ExpKernel::Widest, ExpKernel::Avx2, ExpKernel::Sse2, ExpKernel::Scalar}) {
     exp_lanes(x.data(), y.data(), x.size(), kernel);
     std::int64_t worst = 0;
     for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, ulps_apart(y[i], std::exp(x[i])));
@@ -546,7 +546,7 @@ TEST(ExpLanes, WithinTwoUnitsInTheLastPlaceOfLibm) {
 TEST(ExpLanes, SpecialValues) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> x = {0.0, -0.0, inf, -inf, nan, 710.0, 1e308, -746.0, -1e308, 709.78, -745.0};
-  for (auto kernel : {ExpKernel::Widest, ExpKernel::Sse2, ExpKernel::Scalar}) {
+  for (auto kernel : {ExpKernel::Widest, ExpKernel::Avx2, ExpKernel::Sse2, ExpKernel::Scalar}) {
     std::vector<double> y(x.size());
     exp_lanes(x.data(), y.data(), x.size(), kernel);
     EXPECT_EQ(y[0], 1.0);
@@ -571,11 +571,13 @@ TEST(ExpLanes, EveryKernelGivesTheSameBits) {
   for (std::size_t n = 0; n < 40; ++n) {
     const std::vector<double> x(all.begin() + static_cast<std::ptrdiff_t>(1000 * n),
                                 all.begin() + static_cast<std::ptrdiff_t>(1000 * n + n));
-    std::vector<double> widest(n), sse2(n), scalar(x);
+    std::vector<double> widest(n), avx2(n), sse2(n), scalar(x);
     exp_lanes(x.data(), widest.data(), n, ExpKernel::Widest);
+    exp_lanes(x.data(), avx2.data(), n, ExpKernel::Avx2);
     exp_lanes(x.data(), sse2.data(), n, ExpKernel::Sse2);
     exp_lanes(scalar.data(), scalar.data(), n, ExpKernel::Scalar);
     EXPECT_EQ(0, std::memcmp(widest.data(), scalar.data(), n * sizeof(double))) << n;
+    EXPECT_EQ(0, std::memcmp(avx2.data(), scalar.data(), n * sizeof(double))) << n;
     EXPECT_EQ(0, std::memcmp(sse2.data(), scalar.data(), n * sizeof(double))) << n;
   }
   std::vector<double> widest(all.size()), scalar(all.size());

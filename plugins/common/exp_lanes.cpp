@@ -115,11 +115,44 @@ __attribute__((target("avx2"))) void exp_avx2(const double* x, double* y, std::s
   exp_sse2(x + i, y + i, n - i);
 }
 
+// The same on eight lanes, then the AVX2 code for the rest. (GCC 12's AVX-512 min
+// and max intrinsics start from an undefined register and warn about it.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+__attribute__((target("avx512f"))) __m512d power_of_two_avx512(__m512d m) {
+  const __m512d biased = _mm512_add_pd(m, _mm512_set1_pd(kShifter + 1023));
+  return _mm512_castsi512_pd(_mm512_slli_epi64(_mm512_castpd_si512(biased), 52));
+}
+
+__attribute__((target("avx512f"))) void exp_avx512(const double* x, double* y, std::size_t n) {
+  const __m512d shifter = _mm512_set1_pd(kShifter);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m512d v = _mm512_loadu_pd(x + i);
+    const __m512d c = _mm512_max_pd(_mm512_min_pd(v, _mm512_set1_pd(kHighest)), _mm512_set1_pd(kLowest));
+    const __m512d m = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(c, _mm512_set1_pd(kLog2e)), shifter), shifter);
+    const __m512d r = _mm512_sub_pd(_mm512_sub_pd(c, _mm512_mul_pd(m, _mm512_set1_pd(kLn2High))),
+                                    _mm512_mul_pd(m, _mm512_set1_pd(kLn2Low)));
+    __m512d p = _mm512_set1_pd(kTaylor[0]);
+    for (int k = 1; k < kDegree - 1; ++k) p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(kTaylor[k]));
+    p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
+    p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
+    const __m512d half = _mm512_sub_pd(
+        _mm512_add_pd(_mm512_sub_pd(_mm512_mul_pd(m, _mm512_set1_pd(0.5)), _mm512_set1_pd(0.25)), shifter), shifter);
+    const __m512d e =
+        _mm512_mul_pd(_mm512_mul_pd(p, power_of_two_avx512(half)), power_of_two_avx512(_mm512_sub_pd(m, half)));
+    _mm512_storeu_pd(y + i, _mm512_mask_mov_pd(e, _mm512_cmp_pd_mask(v, v, _CMP_UNORD_Q), v));
+  }
+  exp_avx2(x + i, y + i, n - i);
+}
+#pragma GCC diagnostic pop
+
 }  // namespace
 
 void exp_lanes(const double* x, double* y, std::size_t n, ExpKernel kernel) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (kernel == ExpKernel::Widest && avx2) return exp_avx2(x, y, n);
+  static const bool avx2 = __builtin_cpu_supports("avx2"), avx512 = __builtin_cpu_supports("avx512f");
+  if (kernel == ExpKernel::Widest && avx512 && avx2) return exp_avx512(x, y, n);
+  if ((kernel == ExpKernel::Widest || kernel == ExpKernel::Avx2) && avx2) return exp_avx2(x, y, n);
   if (kernel != ExpKernel::Scalar) return exp_sse2(x, y, n);
   for (std::size_t i = 0; i < n; ++i) y[i] = exp_scalar(x[i]);
 }

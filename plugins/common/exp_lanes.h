@@ -10,9 +10,10 @@
 
 namespace meshqa {
 
-// Which code computes: the widest vector unit of this processor, or a narrower one
-// (all give the same bits; tests compare them).
-enum class ExpKernel { Widest, Sse2, Scalar };
+// Which code computes: the widest vector unit of this processor (AVX-512, AVX2 or
+// SSE2), or a narrower one where the processor has it (all give the same bits;
+// tests compare them).
+enum class ExpKernel { Widest, Avx2, Sse2, Scalar };
 
 // y[i] = e^x[i] for i < n (y may be x): within 2 units in the last place of the
 // correctly rounded value, e^0 = 1 exactly, +∞ above 709.78, 0 below −745.13, NaN
