@@ -406,14 +406,21 @@ class TemporaryFile {
  public:
   explicit TemporaryFile(const fs::path& file) : file_(file), target_(real_target(file)) {
     remove_stale_temporaries(target_);
+    // Registered before it exists: a signal that lands just after the file is
+    // created must find it (removing a name not yet created does nothing).
     for (int attempt = 0; attempt < 8 && !stream_; ++attempt) {
       path_ = target_;
       path_ += random_suffix();
+      slot_ = register_pending(path_);
       stream_ = std::fopen(path_.c_str(), "wbx");  // x: never reuse an existing file
-      if (!stream_ && errno != EEXIST) break;
+      if (stream_) break;
+      const int error = errno;
+      unregister_pending(slot_);  // someone else's file, or none: not ours to remove
+      slot_ = -1;
+      errno = error;
+      if (error != EEXIST) break;
     }
     if (!stream_) detail::fail(file_, "cannot write: " + system_error_text());
-    slot_ = register_pending(path_);
     // A file replaced keeps its permissions: a private 0600 file must not come
     // back readable by everyone.
     std::error_code ec;

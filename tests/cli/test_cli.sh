@@ -168,7 +168,8 @@ fi
 
 # SIGTERM while a large mesh is being saved: the temporary is deleted, the process
 # ends by the signal, and no half-written target appears. (When the save is done
-# before the signal lands, it must be complete instead.)
+# before the signal lands, or the file renamed into place just before, the target
+# must be complete instead.)
 "$meshqa" filter subdivide "$data/armadillo.off" --iterations 2 -o "$work/big.off" --quiet 2>"$work/err" &
 saver=$!
 for _ in $(seq 1 3000); do
@@ -181,7 +182,7 @@ wait "$saver"
 status=$?
 if compgen -G "$work/big.off.tmp-*" >/dev/null; then
   fail "SIGTERM during a save left a temporary file"
-elif [ "$status" -eq 0 ]; then
+elif [ "$status" -eq 0 ] || { [ "$status" -eq 143 ] && [ -e "$work/big.off" ]; }; then
   "$meshqa" info "$work/big.off" >/dev/null 2>&1 && pass || fail "a save that finished wrote a broken file"
 else
   [ "$status" -eq 143 ] && [ ! -e "$work/big.off" ] && pass ||
