@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "exp_lanes.h"
 
-#include <immintrin.h>
-
 #include <cstdint>
 #include <cstring>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define MESHQA_X86_KERNELS 1
+#endif
 
 namespace meshqa {
 namespace {
@@ -58,6 +61,8 @@ double exp_scalar(double x) {
   const double y = (p * power_of_two(half)) * power_of_two(n - half);
   return x != x ? x : y;
 }
+
+#ifdef MESHQA_X86_KERNELS
 
 void exp_sse2(const double* x, double* y, std::size_t n) {
   const __m128d shifter = _mm_set1_pd(kShifter), bias = _mm_set1_pd(kShifter + 1023);
@@ -147,13 +152,19 @@ __attribute__((target("avx512f"))) void exp_avx512(const double* x, double* y, s
 }
 #pragma GCC diagnostic pop
 
+#endif
+
 }  // namespace
 
 void exp_lanes(const double* x, double* y, std::size_t n, ExpKernel kernel) {
+#ifdef MESHQA_X86_KERNELS
   static const bool avx2 = __builtin_cpu_supports("avx2"), avx512 = __builtin_cpu_supports("avx512f");
   if (kernel == ExpKernel::Widest && avx512 && avx2) return exp_avx512(x, y, n);
   if ((kernel == ExpKernel::Widest || kernel == ExpKernel::Avx2) && avx2) return exp_avx2(x, y, n);
   if (kernel != ExpKernel::Scalar) return exp_sse2(x, y, n);
+#else
+  (void)kernel;
+#endif
   for (std::size_t i = 0; i < n; ++i) y[i] = exp_scalar(x[i]);
 }
 
