@@ -137,7 +137,7 @@ void OcclusionTester::lay_out(const Draft& draft, std::uint32_t node, const std:
     children = {draft.left.get(), draft.right.get()};
   else
     children = {&draft};
-  while (children.size() < static_cast<std::size_t>(kWidth)) {
+  while (children.size() < static_cast<std::size_t>(kChildren)) {
     int widest = -1;
     for (int c = 0; c < static_cast<int>(children.size()); ++c)
       if (children[c]->left && (widest < 0 || children[c]->bounds.area() > children[widest]->bounds.area())) widest = c;

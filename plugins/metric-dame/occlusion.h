@@ -43,11 +43,11 @@ class OcclusionTester {
  private:
   // Up to four children side by side, their boxes as coordinate arrays: one visit
   // tests all of them, and they arrive from memory together.
-  static constexpr int kWidth = 4;
+  static constexpr int kChildren = 4;
   struct alignas(64) Node {
-    double lo[3][kWidth], hi[3][kWidth];
-    std::uint32_t first[kWidth] = {};  // leaf child: its first triangle in leaf order; inner child: its node
-    std::uint32_t count[kWidth] = {};  // triangles of a leaf child, 0 for an inner child
+    double lo[3][kChildren], hi[3][kChildren];
+    std::uint32_t first[kChildren] = {};  // leaf child: its first triangle in leaf order; inner child: its node
+    std::uint32_t count[kChildren] = {};  // triangles of a leaf child, 0 for an inner child
     int children = 0;
   };
   struct Triangle {
