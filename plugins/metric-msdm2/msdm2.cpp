@@ -287,14 +287,11 @@ std::vector<std::vector<double>> curvature_fields(const SurfaceGraph& graph, con
   return fields;
 }
 
-std::vector<double> read_at_matches(const Matching& m, const std::vector<double>& target_field) {
-  std::vector<double> out(m.corner.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const auto& c = m.corner[i];
-    const auto& w = m.weight[i];
-    out[i] = w[0] * target_field[c[0]] + w[1] * target_field[c[1]] + w[2] * target_field[c[2]];
-  }
-  return out;
+// The other mesh's field at walked vertex i's match, interpolated on the matched face.
+double read_at_match(const Matching& m, std::size_t i, const std::vector<double>& target_field) {
+  const auto& c = m.corner[i];
+  const auto& w = m.weight[i];
+  return w[0] * target_field[c[0]] + w[1] * target_field[c[1]] + w[2] * target_field[c[2]];
 }
 
 double squared_distance3(const double* a, const double* b) {
@@ -315,13 +312,15 @@ using Window = std::vector<Sample>;
 // curvature and the other mesh's curvature at the matched point.
 class WindowFields {
  public:
+  // own[k] and target[k]: the walked and the other mesh's curvature at scale k.
   WindowFields(const Matching& matching, const std::vector<std::vector<double>>& own,
-               const std::vector<std::vector<double>>& matched)
+               const std::vector<std::vector<double>>& target)
       : stride_(3 + 2 * own.size()), data_(stride_ * matching.corner.size()) {
     for (std::size_t v = 0; v < matching.corner.size(); ++v) {
       double* row = &data_[stride_ * v];
       for (int c = 0; c < 3; ++c) row[c] = matching.xyz[3 * v + static_cast<std::size_t>(c)];
-      for (std::size_t k = 0; k < own.size(); ++k) row[3 + 2 * k] = own[k][v], row[4 + 2 * k] = matched[k][v];
+      for (std::size_t k = 0; k < own.size(); ++k)
+        row[3 + 2 * k] = own[k][v], row[4 + 2 * k] = read_at_match(matching, v, target[k]);
     }
   }
   const double* row(std::uint32_t v) const { return &data_[stride_ * v]; }
@@ -483,15 +482,11 @@ DirectionResult one_direction(const Mesh& walked, const SurfaceGraph& walked_gra
       match_onto(walked, walked_graph, target, target_graph, *prepared.tree, params.ties, progress);
   prepared.tree.reset();
 
-  std::vector<std::vector<double>> matched(factors.size());
   std::vector<double> window_radii;
-  for (std::size_t i = 0; i < factors.size(); ++i) {
-    matched[i] = read_at_matches(matching, prepared.curvatures.target[i]);
-    window_radii.push_back(factors[i] * kWindowPerCurvatureRadius * maxdim);
-  }
-  const WindowFields fields(matching, prepared.curvatures.walked, matched);
+  window_radii.reserve(factors.size());
+  for (double factor : factors) window_radii.push_back(factor * kWindowPerCurvatureRadius * maxdim);
+  const WindowFields fields(matching, prepared.curvatures.walked, prepared.curvatures.target);
   prepared.curvatures = {};
-  matched = {};
   progress.set_stage("local statistics", span.at(0.2), span.at(1));
   DirectionResult out;
   out.local = local_scores({walked_graph, fields, window_radii}, progress);
