@@ -13,7 +13,6 @@
 #include "exp_lanes.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
-#include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
 #include "msdm.h"
 #include "msdm2.h"
@@ -22,7 +21,6 @@
 #include "sphere_walk.h"
 #include "surface_graph.h"
 #include "test_meshes.h"
-#include "window_samples.h"
 
 namespace meshqa {
 namespace {
@@ -478,63 +476,6 @@ TEST(Msdm, RefusesBadParameters) {
 
 namespace meshqa {
 namespace {
-
-// MSDM's window samples as walk_ball's edges give them: the end vertex, or the
-// point where the edge leaves the ball with the field interpolated there.
-WindowSamples samples_by_walk(const SurfaceGraph& graph, const std::vector<double>& field, std::uint32_t centre,
-                              double radius, std::size_t& clipped) {
-  WindowSamples out;
-  WalkBuffers buffers;
-  walk_ball(graph, centre, radius, EdgeRule::MeppOutward, buffers, [&](const WalkedEdge& e) {
-    const double t = e.fraction;
-    const double* p = graph.position(e.from);
-    const double* q = graph.position(e.to);
-    clipped += !e.reached;
-    out.value.push_back(e.reached ? field[e.to] : (1 - t) * field[e.from] + t * field[e.to]);
-    out.at.x.push_back(e.reached ? q[0] : p[0] + t * e.edge[0]);
-    out.at.y.push_back(e.reached ? q[1] : p[1] + t * e.edge[1]);
-    out.at.z.push_back(e.reached ? q[2] : p[2] + t * e.edge[2]);
-  });
-  return out;
-}
-
-TEST(MsdmWindows, EveryKernelGivesTheSamplesOfTheWalk) {
-  const Mesh bunny = test::data_mesh("bunny2503.off");
-  const Mesh smooth = smoothed(bunny, 0.3);
-  const double maxdim = max_dimension(bunny);
-  const SurfaceGraph graphs[2] = {make_surface_graph(bunny), make_surface_graph(smooth, make_surface_graph(bunny))};
-  std::mt19937 random(3);
-  std::uniform_real_distribution<double> uniform(0, 2);
-  std::vector<double> fields[2];
-  for (auto& field : fields)
-    for (std::size_t v = 0; v < graphs[0].vertex_count(); ++v) field.push_back(uniform(random));
-  const NeighbourCopy copies[2] = {copy_neighbours(graphs[0], fields[0]), copy_neighbours(graphs[1], fields[1])};
-  WindowSampler widest(WindowSampler::Kernel::Widest), scalar(WindowSampler::Kernel::Scalar);
-  std::size_t clipped = 0;
-  for (double fraction : {0.01, 0.03, 0.08})
-    for (std::uint32_t centre = 0; centre + 1 < graphs[0].vertex_count(); centre += 97) {
-      // Four windows at once (two centres on both meshes), and one alone.
-      WindowSamples got[4], alone;
-      WindowQuery queries[4];
-      for (int k = 0; k < 4; ++k)
-        queries[k] = {&graphs[k % 2], &fields[k % 2], &copies[k % 2], centre + k / 2, &got[k]};
-      const double radius = fraction * maxdim;
-      widest.sample(queries, 4, radius);
-      for (int k = 0; k < 4; ++k) {
-        const WindowSamples expected = samples_by_walk(graphs[k % 2], fields[k % 2], centre + k / 2, radius, clipped);
-        EXPECT_EQ(got[k].value, expected.value) << "centre " << centre << ", window " << k;
-        EXPECT_EQ(got[k].at.x, expected.at.x);
-        EXPECT_EQ(got[k].at.y, expected.at.y);
-        EXPECT_EQ(got[k].at.z, expected.at.z);
-        WindowQuery one = queries[k];
-        one.out = &alone;
-        scalar.sample(&one, 1, radius);
-        EXPECT_EQ(alone.value, expected.value);
-        EXPECT_EQ(alone.at.x, expected.at.x);
-      }
-    }
-  EXPECT_GT(clipped, 0u);
-}
 
 TEST(MsdmPairing, MatchesAPlainScanForEveryWindowShape) {
   std::mt19937 random(7);

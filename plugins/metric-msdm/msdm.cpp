@@ -17,23 +17,56 @@
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
 #include "rank_pairing.h"
+#include "sphere_walk.h"
 #include "surface_graph.h"
-#include "window_samples.h"
 
 namespace meshqa {
 namespace {
 
 constexpr double kStructureWeight = 0.5;  // MEPP: weight of S against L and C
 
+// The samples of one window in walk order: curvature and position.
+struct Samples {
+  std::vector<double> value;
+  SamplePoints at;
+  std::size_t size() const { return value.size(); }
+  void clear() {
+    value.clear();
+    at.x.clear(), at.y.clear(), at.z.clear();
+  }
+  void add(double curvature, double x, double y, double z) {
+    value.push_back(curvature);
+    at.x.push_back(x), at.y.push_back(y), at.z.push_back(z);
+  }
+};
+
 struct Scratch {
-  WindowSampler sampler;
-  WindowSamples reference, distorted;
+  WalkBuffers walk;
+  Samples reference, distorted;
   std::vector<double> reference_weight, distorted_weight;
   RankPairing pairing;
   std::vector<std::uint32_t> pair;  // of one half of the covariance at a time
 };
 
-void gaussian_weights(const WindowSamples& samples, const double* centre, double sigma, std::vector<double>& w) {
+// One sample per walked edge, as MEPP: the end vertex when it is inside the ball,
+// else the point where the edge leaves the ball, with the curvature interpolated.
+void collect(const SurfaceGraph& graph, const std::vector<double>& field, std::uint32_t v, double radius, Scratch& s,
+             Samples& out) {
+  out.clear();
+  walk_ball(graph, v, radius, EdgeRule::MeppOutward, s.walk, [&](const WalkedEdge& e) {
+    if (e.reached) {
+      const double* q = graph.position(e.to);
+      out.add(field[e.to], q[0], q[1], q[2]);
+      return;
+    }
+    const double t = e.fraction;
+    const double* p = graph.position(e.from);
+    out.add((1 - t) * field[e.from] + t * field[e.to], p[0] + t * e.edge[0], p[1] + t * e.edge[1],
+            p[2] + t * e.edge[2]);
+  });
+}
+
+void gaussian_weights(const Samples& samples, const double* centre, double sigma, std::vector<double>& w) {
   const double k = 1.0 / (2.0 * sigma * sigma);
   const SamplePoints& p = samples.at;
   w.resize(samples.size());
@@ -48,7 +81,7 @@ struct Moments {
   double mean = 0, variance = 0, deviation = 0;
 };
 
-Moments weighted_moments(const WindowSamples& samples, const std::vector<double>& w) {
+Moments weighted_moments(const Samples& samples, const std::vector<double>& w) {
   double sw = 0, sum = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) sw += w[i], sum += w[i] * samples.value[i];
   Moments m;
@@ -65,8 +98,8 @@ Moments weighted_moments(const WindowSamples& samples, const std::vector<double>
 
 // Σ w_i (x_i − mean_from)(y_{pair(i)} − mean_to) / Σ w_i over the samples of `from`,
 // each paired with a sample of `to` by MEPP's rank-window matching.
-double half_covariance(const WindowSamples& from, const std::vector<double>& w, double mean_from,
-                       const WindowSamples& to, double mean_to, Scratch& s) {
+double half_covariance(const Samples& from, const std::vector<double>& w, double mean_from, const Samples& to,
+                       double mean_to, Scratch& s) {
   std::vector<std::uint32_t>& pair = s.pair;
   s.pairing.pair(from.at, to.at, pair);
   double sw = 0, sum = 0;
@@ -82,14 +115,11 @@ struct Fields {
   const SurfaceGraph& distorted;
   const std::vector<double>& reference_curvature;
   const std::vector<double>& distorted_curvature;
-  const NeighbourCopy& reference_neighbours;
-  const NeighbourCopy& distorted_neighbours;
 };
 
 double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma, Scratch& s) {
-  const WindowQuery windows[2] = {{&f.reference, &f.reference_curvature, &f.reference_neighbours, v, &s.reference},
-                                  {&f.distorted, &f.distorted_curvature, &f.distorted_neighbours, v, &s.distorted}};
-  s.sampler.sample(windows, 2, radius);
+  collect(f.reference, f.reference_curvature, v, radius, s, s.reference);
+  collect(f.distorted, f.distorted_curvature, v, radius, s, s.distorted);
   if (s.reference.size() == 0 || s.distorted.size() == 0) return 0;  // isolated vertex
   gaussian_weights(s.reference, f.reference.position(v), sigma, s.reference_weight);
   gaussian_weights(s.distorted, f.distorted.position(v), sigma, s.distorted_weight);
@@ -145,10 +175,7 @@ MsdmResult compute_msdm(const Mesh& reference, const Mesh& distorted, const Msdm
   const std::vector<double> distorted_curvature = curvature_field(distorted_graph, h, maxdim, progress);
 
   progress.set_stage("local statistics", 0.1, 1.0);
-  const NeighbourCopy reference_neighbours = copy_neighbours(reference_graph, reference_curvature);
-  const NeighbourCopy distorted_neighbours = copy_neighbours(distorted_graph, distorted_curvature);
-  const Fields fields{reference_graph,     distorted_graph,      reference_curvature,
-                      distorted_curvature, reference_neighbours, distorted_neighbours};
+  const Fields fields{reference_graph, distorted_graph, reference_curvature, distorted_curvature};
   const double radius = params.window_radius * maxdim;
   const double sigma = params.sigma * maxdim;
   const std::size_t n = reference_graph.vertex_count();
