@@ -6,6 +6,8 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
+
+#include "avx512_warnings.h"
 #define MESHQA_X86_KERNELS 1
 #endif
 
@@ -120,12 +122,8 @@ __attribute__((target("avx2"))) void exp_avx2(const double* x, double* y, std::s
   exp_sse2(x + i, y + i, n - i);
 }
 
-// The same on eight lanes, then the AVX2 code for the rest. (GCC 12's AVX-512 min
-// and max intrinsics start from an undefined register and warn about it.)
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+// The same on eight lanes, then the AVX2 code for the rest.
+MESHQA_AVX512_WARNINGS_OFF
 __attribute__((target("avx512f"))) __m512d power_of_two_avx512(__m512d m) {
   const __m512d biased = _mm512_add_pd(m, _mm512_set1_pd(kShifter + 1023));
   return _mm512_castsi512_pd(_mm512_slli_epi64(_mm512_castpd_si512(biased), 52));
@@ -152,9 +150,7 @@ __attribute__((target("avx512f"))) void exp_avx512(const double* x, double* y, s
   }
   exp_avx2(x + i, y + i, n - i);
 }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+MESHQA_AVX512_WARNINGS_ON
 
 #endif
 

@@ -10,6 +10,8 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
+
+#include "avx512_warnings.h"
 #define MESHQA_X86_KERNELS 1
 #endif
 
@@ -91,12 +93,8 @@ __attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from,
 }
 
 // The AVX kernel's steps on registers of eight lanes, then the AVX kernel for the
-// last group of eight. (GCC 12's AVX-512 min and conversion intrinsics start from an
-// undefined register and warn about it.)
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+// last group of eight.
+MESHQA_AVX512_WARNINGS_OFF
 __attribute__((target("avx512f"))) std::size_t offsets_avx512(const SamplePoints& from, const SamplePoints& padded,
                                                               std::size_t begin, std::size_t end, std::size_t gap,
                                                               std::uint32_t* offset) {
@@ -133,9 +131,7 @@ __attribute__((target("avx512f"))) std::size_t offsets_avx512(const SamplePoints
   }
   return offsets_avx(from, padded, i, end, gap, offset);
 }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+MESHQA_AVX512_WARNINGS_ON
 
 std::size_t offsets_sse2(const SamplePoints& from, const SamplePoints& padded, std::size_t begin, std::size_t end,
                          std::size_t gap, std::uint32_t* offset) {
