@@ -262,6 +262,10 @@ struct OcclusionTester::ScalarLanes {
     return out;
   }
 
+  static void entering_children(const Node& node, const Packet& packet, std::uint64_t rays, std::uint64_t* out) {
+    for (int c = 0; c < node.children; ++c) out[c] = entering(node, c, packet, rays);
+  }
+
   static std::uint64_t hits(const Triangle& t, const Packet& packet, std::uint64_t rays) {
     const Vec3 s = sub(packet.origin, t.a);
     const Vec3 q = cross(s, t.ab);
@@ -287,34 +291,42 @@ struct OcclusionTester::ScalarLanes {
 #ifdef MESHQA_AVX_LANES
 // ScalarLanes' operations, lane by lane in the same order; the comparisons are the
 // negations the scalar code's `continue`s take, NaN included (unordered compares).
-// Only the groups of four that hold a ray still walking are computed: a node is
-// entered by few rays of the packet, and a test per group mispredicted often.
+// The box tests take a ray at a time, the children in the lanes; the triangle
+// tests take four rays, and only the groups of four that hold a ray still walking
+// are computed (a test per group mispredicted often).
 struct OcclusionTester::AvxLanes {
   static constexpr int kWidth = 4;
 
-  __attribute__((target("avx"))) static std::uint64_t entering(const Node& node, int child, const Packet& packet,
-                                                               std::uint64_t rays) {
+  // Which rays enter each child, with ScalarLanes::entering's operations per
+  // child. Once the rays fan out, a node is entered by a few rays in different
+  // groups of four, which a test of a child against a group ran with idle lanes.
+  __attribute__((target("avx"))) static void entering_children(const Node& node, const Packet& packet,
+                                                               std::uint64_t rays, std::uint64_t* out) {
     __m256d lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
-      lo[k] = _mm256_set1_pd(node.lo[k][child] - packet.origin[k]);
-      hi[k] = _mm256_set1_pd(node.hi[k][child] - packet.origin[k]);
+      const __m256d origin = _mm256_set1_pd(packet.origin[k]);
+      lo[k] = _mm256_sub_pd(_mm256_load_pd(node.lo[k]), origin);
+      hi[k] = _mm256_sub_pd(_mm256_load_pd(node.hi[k]), origin);
     }
-    std::uint64_t out = 0;
-    for (std::uint64_t left = rays; left != 0;) {
-      const int first = __builtin_ctzll(left) & ~(kWidth - 1);
-      const std::uint64_t lanes = (rays >> first) & 0xF;
-      left &= ~(std::uint64_t{0xF} << first);
+    const int children = (1 << node.children) - 1;
+    std::uint64_t e0 = 0, e1 = 0, e2 = 0, e3 = 0;
+    for (; rays != 0; rays &= rays - 1) {
+      const int r = __builtin_ctzll(rays);
       __m256d near = _mm256_setzero_pd(), far = _mm256_set1_pd(std::numeric_limits<double>::infinity());
       for (int k = 0; k < 3; ++k) {
-        const __m256d inverse = _mm256_load_pd(&packet.inverse[k][first]);
+        const __m256d inverse = _mm256_broadcast_sd(&packet.inverse[k][r]);
         const __m256d t1 = _mm256_mul_pd(lo[k], inverse), t2 = _mm256_mul_pd(hi[k], inverse);
         near = _mm256_max_pd(_mm256_min_pd(t2, t1), near);  // std::max(near, std::min(t1, t2))
         far = _mm256_min_pd(_mm256_max_pd(t2, t1), far);    // std::min(far, std::max(t1, t2))
       }
-      const auto inside = static_cast<std::uint64_t>(_mm256_movemask_pd(_mm256_cmp_pd(near, far, _CMP_LE_OQ)));
-      out |= (inside & lanes) << first;
+      const auto inside =
+          static_cast<std::uint64_t>(_mm256_movemask_pd(_mm256_cmp_pd(near, far, _CMP_LE_OQ)) & children);
+      e0 |= (inside & 1) << r;
+      e1 |= ((inside >> 1) & 1) << r;
+      e2 |= ((inside >> 2) & 1) << r;
+      e3 |= (inside >> 3) << r;
     }
-    return out;
+    out[0] = e0, out[1] = e1, out[2] = e2, out[3] = e3;
   }
 
   // w·(x, y, z) with the splatted w on the left, as dot(w, ·) multiplies.
@@ -418,8 +430,10 @@ inline __attribute__((always_inline)) std::uint64_t OcclusionTester::traverse(co
       // The children that rays enter, stacked so that the first is visited first;
       // what they will read is asked for from memory now, to overlap the waits.
       const Node& node = nodes_[pending.first];
+      std::uint64_t entering[kChildren];
+      Lanes::entering_children(node, packet, rays, entering);
       for (int c = node.children - 1; c >= 0; --c)
-        if (const std::uint64_t entered = Lanes::entering(node, c, packet, rays)) {
+        if (const std::uint64_t entered = entering[c]) {
           prefetch_child(node, c);
           stack[top++] = {node.first[c], node.count[c], entered};
         }
