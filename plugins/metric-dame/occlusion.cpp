@@ -76,7 +76,7 @@ OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel, bool parallel)
   }
   std::vector<std::uint32_t> ids(n);
   for (std::uint32_t i = 0; i < n; ++i) ids[i] = i;
-  triangles_.reserve(n);
+  quads_.reserve(n / kQuad + n / kLeafSize + 1);
   nodes_.reserve(n / kLeafSize + 1);
   nodes_.emplace_back();  // the root; without faces it has no children
   // The bounds of each face, once: the build merges them at every level.
@@ -151,9 +151,17 @@ void OcclusionTester::lay_out(const Draft& draft, std::uint32_t node, const std:
     const Draft& child = *children[c];
     for (int k = 0; k < 3; ++k) nodes_[node].lo[k][c] = child.bounds.lo[k], nodes_[node].hi[k][c] = child.bounds.hi[k];
     if (!child.left) {
-      nodes_[node].first[c] = static_cast<std::uint32_t>(triangles_.size());
-      nodes_[node].count[c] = child.end - child.begin;
-      for (std::uint32_t i = child.begin; i < child.end; ++i) triangles_.push_back(by_face[ids[i]]);
+      const std::uint32_t faces = child.end - child.begin;
+      nodes_[node].first[c] = static_cast<std::uint32_t>(quads_.size());
+      nodes_[node].count[c] = (faces + kQuad - 1) / kQuad;
+      for (std::uint32_t i = 0; i < faces; ++i) {
+        if (i % kQuad == 0) quads_.emplace_back();
+        const Triangle& t = by_face[ids[child.begin + i]];
+        Quad& quad = quads_.back();
+        const int lane = static_cast<int>(i % kQuad);
+        for (int k = 0; k < 3; ++k) quad.a[k][lane] = t.a[k], quad.ab[k][lane] = t.ab[k], quad.ac[k][lane] = t.ac[k];
+        quad.face[lane] = t.face;
+      }
       continue;
     }
     const auto below = static_cast<std::uint32_t>(nodes_.size());
@@ -161,6 +169,13 @@ void OcclusionTester::lay_out(const Draft& draft, std::uint32_t node, const std:
     nodes_[node].first[c] = below;
     lay_out(child, below, ids, by_face);
   }
+}
+
+OcclusionTester::Triangle OcclusionTester::Quad::triangle(int lane) const {
+  return {{a[0][lane], a[1][lane], a[2][lane]},
+          {ab[0][lane], ab[1][lane], ab[2][lane]},
+          {ac[0][lane], ac[1][lane], ac[2][lane]},
+          face[lane]};
 }
 
 // Where to split ids[begin, end): with `by_area`, the plane, among kBins − 1 per
@@ -266,6 +281,20 @@ struct OcclusionTester::ScalarLanes {
     for (int c = 0; c < node.children; ++c) out[c] = entering(node, c, packet, rays);
   }
 
+  // The rays that meet a triangle of the leaf's quads, other than face `skip`.
+  static std::uint64_t leaf(const Quad* quads, std::uint32_t count, std::uint32_t skip, const Packet& packet,
+                            std::uint64_t rays) {
+    std::uint64_t hit = 0;
+    for (std::uint32_t i = 0; i < count && rays; ++i)
+      for (int lane = 0; lane < kQuad && rays; ++lane) {
+        if (quads[i].face[lane] == skip || quads[i].face[lane] == kNoFace) continue;
+        const std::uint64_t now = hits(quads[i].triangle(lane), packet, rays);
+        hit |= now;
+        rays &= ~now;
+      }
+    return hit;
+  }
+
   static std::uint64_t hits(const Triangle& t, const Packet& packet, std::uint64_t rays) {
     const Vec3 s = sub(packet.origin, t.a);
     const Vec3 q = cross(s, t.ab);
@@ -291,12 +320,10 @@ struct OcclusionTester::ScalarLanes {
 #ifdef MESHQA_AVX_LANES
 // ScalarLanes' operations, lane by lane in the same order; the comparisons are the
 // negations the scalar code's `continue`s take, NaN included (unordered compares).
-// The box tests take a ray at a time, the children in the lanes; the triangle
-// tests take four rays, and only the groups of four that hold a ray still walking
-// are computed (a test per group mispredicted often).
+// Both tests take one ray at a time, against a node's four children or a quad's
+// four triangles in the lanes: past the first levels the rays of a packet fan out,
+// and lanes holding four rays were mostly idle.
 struct OcclusionTester::AvxLanes {
-  static constexpr int kWidth = 4;
-
   // Which rays enter each child, with ScalarLanes::entering's operations per
   // child. Once the rays fan out, a node is entered by a few rays in different
   // groups of four, which a test of a child against a group ran with idle lanes.
@@ -329,50 +356,55 @@ struct OcclusionTester::AvxLanes {
     out[0] = e0, out[1] = e1, out[2] = e2, out[3] = e3;
   }
 
-  // w·(x, y, z) with the splatted w on the left, as dot(w, ·) multiplies.
+  // w·(x, y, z), the three products summed left to right as dot() does.
   __attribute__((target("avx"))) static __m256d dot(const __m256d* w, __m256d x, __m256d y, __m256d z) {
     return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(w[0], x), _mm256_mul_pd(w[1], y)), _mm256_mul_pd(w[2], z));
   }
 
-  __attribute__((target("avx"))) static std::uint64_t hits(const Triangle& t, const Packet& packet,
-                                                           std::uint64_t rays) {
-    const Vec3 s = sub(packet.origin, t.a);
-    const Vec3 q = cross(s, t.ab);
-    const __m256d along = _mm256_set1_pd(meshqa::dot(t.ac, q));
+  // ScalarLanes::leaf, a ray at a time against the four triangles of a quad in the
+  // lanes: the terms that do not depend on the ray are computed once per quad.
+  __attribute__((target("avx"))) static std::uint64_t leaf(const Quad* quads, std::uint32_t count, std::uint32_t skip,
+                                                           const Packet& packet, std::uint64_t rays) {
     const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
-    __m256d ab[3], ac[3], sv[3], qv[3];
-    for (int k = 0; k < 3; ++k) {
-      ab[k] = _mm256_set1_pd(t.ab[k]);
-      ac[k] = _mm256_set1_pd(t.ac[k]);
-      sv[k] = _mm256_set1_pd(s[k]);
-      qv[k] = _mm256_set1_pd(q[k]);
-    }
     std::uint64_t hit = 0;
-    for (std::uint64_t left = rays; left != 0;) {
-      const int first = __builtin_ctzll(left) & ~(kWidth - 1);
-      const std::uint64_t lanes = (rays >> first) & 0xF;
-      left &= ~(std::uint64_t{0xF} << first);
-      const __m256d d0 = _mm256_load_pd(&packet.direction[0][first]);
-      const __m256d d1 = _mm256_load_pd(&packet.direction[1][first]);
-      const __m256d d2 = _mm256_load_pd(&packet.direction[2][first]);
-      // p = direction × ac; det = ab·p, u = s·p / det, v = direction·q / det.
-      const __m256d p0 = _mm256_sub_pd(_mm256_mul_pd(d1, ac[2]), _mm256_mul_pd(d2, ac[1]));
-      const __m256d p1 = _mm256_sub_pd(_mm256_mul_pd(d2, ac[0]), _mm256_mul_pd(d0, ac[2]));
-      const __m256d p2 = _mm256_sub_pd(_mm256_mul_pd(d0, ac[1]), _mm256_mul_pd(d1, ac[0]));
-      const __m256d det = dot(ab, p0, p1, p2);
-      const __m256d inverse = _mm256_div_pd(one, det);
-      const __m256d u = _mm256_mul_pd(dot(sv, p0, p1, p2), inverse);
-      // direction·q: the direction on the left, as in dot(direction, q).
-      const __m256d v = _mm256_mul_pd(
-          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(d0, qv[0]), _mm256_mul_pd(d1, qv[1])), _mm256_mul_pd(d2, qv[2])),
-          inverse);
-      __m256d ok = _mm256_cmp_pd(det, zero, _CMP_NEQ_UQ);
-      ok = _mm256_and_pd(ok, _mm256_cmp_pd(u, zero, _CMP_NLT_UQ));
-      ok = _mm256_and_pd(ok, _mm256_cmp_pd(u, one, _CMP_NGT_UQ));
-      ok = _mm256_and_pd(ok, _mm256_cmp_pd(v, zero, _CMP_NLT_UQ));
-      ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_add_pd(u, v), one, _CMP_NGT_UQ));
-      ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_mul_pd(along, inverse), zero, _CMP_GT_OQ));
-      hit |= (static_cast<std::uint64_t>(_mm256_movemask_pd(ok)) & lanes) << first;
+    for (std::uint32_t i = 0; i < count && rays; ++i) {
+      const Quad& t = quads[i];
+      __m256d ab[3], ac[3], sv[3];
+      for (int k = 0; k < 3; ++k) {
+        ab[k] = _mm256_load_pd(t.ab[k]);
+        ac[k] = _mm256_load_pd(t.ac[k]);
+        sv[k] = _mm256_sub_pd(_mm256_set1_pd(packet.origin[k]), _mm256_load_pd(t.a[k]));  // origin − a
+      }
+      // q = s × ab, along = ac·q
+      __m256d qv[3];
+      qv[0] = _mm256_sub_pd(_mm256_mul_pd(sv[1], ab[2]), _mm256_mul_pd(sv[2], ab[1]));
+      qv[1] = _mm256_sub_pd(_mm256_mul_pd(sv[2], ab[0]), _mm256_mul_pd(sv[0], ab[2]));
+      qv[2] = _mm256_sub_pd(_mm256_mul_pd(sv[0], ab[1]), _mm256_mul_pd(sv[1], ab[0]));
+      const __m256d along = dot(ac, qv[0], qv[1], qv[2]);
+      int lanes = 0;
+      for (int lane = 0; lane < kQuad; ++lane) lanes |= (t.face[lane] != skip) << lane;
+      for (std::uint64_t left = rays; left != 0; left &= left - 1) {
+        const int r = __builtin_ctzll(left);
+        const __m256d d[3] = {_mm256_broadcast_sd(&packet.direction[0][r]),
+                              _mm256_broadcast_sd(&packet.direction[1][r]),
+                              _mm256_broadcast_sd(&packet.direction[2][r])};
+        // p = direction × ac; det = ab·p, u = s·p / det, v = direction·q / det.
+        const __m256d p0 = _mm256_sub_pd(_mm256_mul_pd(d[1], ac[2]), _mm256_mul_pd(d[2], ac[1]));
+        const __m256d p1 = _mm256_sub_pd(_mm256_mul_pd(d[2], ac[0]), _mm256_mul_pd(d[0], ac[2]));
+        const __m256d p2 = _mm256_sub_pd(_mm256_mul_pd(d[0], ac[1]), _mm256_mul_pd(d[1], ac[0]));
+        const __m256d det = dot(ab, p0, p1, p2);
+        const __m256d inverse = _mm256_div_pd(one, det);
+        const __m256d u = _mm256_mul_pd(dot(sv, p0, p1, p2), inverse);
+        const __m256d v = _mm256_mul_pd(dot(d, qv[0], qv[1], qv[2]), inverse);
+        __m256d ok = _mm256_cmp_pd(det, zero, _CMP_NEQ_UQ);
+        ok = _mm256_and_pd(ok, _mm256_cmp_pd(u, zero, _CMP_NLT_UQ));
+        ok = _mm256_and_pd(ok, _mm256_cmp_pd(u, one, _CMP_NGT_UQ));
+        ok = _mm256_and_pd(ok, _mm256_cmp_pd(v, zero, _CMP_NLT_UQ));
+        ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_add_pd(u, v), one, _CMP_NGT_UQ));
+        ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_mul_pd(along, inverse), zero, _CMP_GT_OQ));
+        hit |= static_cast<std::uint64_t>((_mm256_movemask_pd(ok) & lanes) != 0) << r;
+      }
+      rays &= ~hit;
     }
     return hit;
   }
@@ -380,8 +412,11 @@ struct OcclusionTester::AvxLanes {
 #endif
 
 std::vector<std::uint32_t> OcclusionTester::faces_in_leaf_order() const {
-  std::vector<std::uint32_t> faces(triangles_.size());
-  for (std::size_t i = 0; i < triangles_.size(); ++i) faces[i] = triangles_[i].face;
+  std::vector<std::uint32_t> faces;
+  faces.reserve(kQuad * quads_.size());
+  for (const Quad& quad : quads_)
+    for (std::uint32_t face : quad.face)
+      if (face != kNoFace) faces.push_back(face);
   return faces;
 }
 
@@ -392,7 +427,7 @@ bool OcclusionTester::blocked(const Vec3& origin, const Vec3& direction, std::ui
 std::uint64_t OcclusionTester::blocked_rays(const Vec3& origin, const Vec3* directions, int count,
                                             std::uint32_t skip) const {
   if (count < 1 || count > kPacket) throw std::invalid_argument("OcclusionTester: 1 to 64 rays per packet");
-  if (triangles_.empty()) return 0;
+  if (quads_.empty()) return 0;
   const Packet packet(origin, directions, count);
   const std::uint64_t all = count == kPacket ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
 #ifdef MESHQA_AVX_LANES
@@ -406,7 +441,7 @@ std::uint64_t OcclusionTester::blocked_rays(const Vec3& origin, const Vec3* dire
 // What a stacked child's visit will read first: its node, or its first triangles.
 void OcclusionTester::prefetch_child(const Node& node, int child) const {
   __builtin_prefetch(node.count[child] == 0 ? static_cast<const void*>(&nodes_[node.first[child]])
-                                            : static_cast<const void*>(&triangles_[node.first[child]]));
+                                            : static_cast<const void*>(&quads_[node.first[child]]));
 }
 
 // Always inlined, so that in traverse_avx the lanes' AVX tests inline too: called
@@ -439,12 +474,7 @@ inline __attribute__((always_inline)) std::uint64_t OcclusionTester::traverse(co
         }
       continue;
     }
-    for (std::uint32_t i = pending.first; i < pending.first + pending.count && rays; ++i) {
-      if (triangles_[i].face == skip) continue;
-      const std::uint64_t hit = Lanes::hits(triangles_[i], packet, rays);
-      blocked |= hit;
-      rays &= ~hit;
-    }
+    blocked |= Lanes::leaf(&quads_[pending.first], pending.count, skip, packet, rays);
     if (blocked == all) break;
   }
   return blocked;

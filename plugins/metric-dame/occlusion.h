@@ -18,9 +18,10 @@ class OcclusionTester {
  public:
   using Vec3 = std::array<double, 3>;
 
-  // Which code tests a packet against boxes and triangles: four rays at a time in
-  // AVX lanes where the processor has them, or one ray at a time. Both compute the
-  // same operations in the same order, so they give the same answers.
+  // Which code tests a packet against boxes and triangles: a ray against four boxes
+  // or four triangles at a time in AVX lanes where the processor has them, or one
+  // ray against one at a time. Both compute the same operations in the same order,
+  // so they give the same answers.
   enum class Kernel { Widest, Scalar };
 
   // Indexes every face of the mesh (face indices must be dense: no removed faces),
@@ -46,13 +47,23 @@ class OcclusionTester {
   static constexpr int kChildren = 4;
   struct alignas(64) Node {
     double lo[3][kChildren], hi[3][kChildren];
-    std::uint32_t first[kChildren] = {};  // leaf child: its first triangle in leaf order; inner child: its node
-    std::uint32_t count[kChildren] = {};  // triangles of a leaf child, 0 for an inner child
+    std::uint32_t first[kChildren] = {};  // leaf child: its first quad in leaf order; inner child: its node
+    std::uint32_t count[kChildren] = {};  // quads of a leaf child, 0 for an inner child
     int children = 0;
   };
   struct Triangle {
     Vec3 a, ab, ac;  // a corner and the two sides from it
     std::uint32_t face = 0;
+  };
+  // Four triangles of one leaf side by side, as coordinate arrays, so that one ray
+  // is tested against all four in vector lanes. A leaf's last quad is filled with
+  // triangles of no area (no ray meets them) and face kNoFace.
+  static constexpr int kQuad = 4;
+  static constexpr std::uint32_t kNoFace = UINT32_MAX;
+  struct alignas(64) Quad {
+    double a[3][kQuad] = {}, ab[3][kQuad] = {}, ac[3][kQuad] = {};
+    std::uint32_t face[kQuad] = {kNoFace, kNoFace, kNoFace, kNoFace};
+    Triangle triangle(int lane) const;
   };
 
   struct Box {
@@ -84,7 +95,7 @@ class OcclusionTester {
   bool vector_;
 
   std::vector<Node> nodes_;
-  std::vector<Triangle> triangles_;  // in leaf order
+  std::vector<Quad> quads_;  // in leaf order
 };
 
 }  // namespace meshqa
