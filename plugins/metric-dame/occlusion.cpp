@@ -361,6 +361,13 @@ struct OcclusionTester::AvxLanes {
     return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(w[0], x), _mm256_mul_pd(w[1], y)), _mm256_mul_pd(w[2], z));
   }
 
+  // a × b, term by term as cross() computes it.
+  __attribute__((target("avx"))) static void cross(const __m256d* a, const __m256d* b, __m256d* out) {
+    out[0] = _mm256_sub_pd(_mm256_mul_pd(a[1], b[2]), _mm256_mul_pd(a[2], b[1]));
+    out[1] = _mm256_sub_pd(_mm256_mul_pd(a[2], b[0]), _mm256_mul_pd(a[0], b[2]));
+    out[2] = _mm256_sub_pd(_mm256_mul_pd(a[0], b[1]), _mm256_mul_pd(a[1], b[0]));
+  }
+
   // ScalarLanes::leaf, a ray at a time against the four triangles of a quad in the
   // lanes: the terms that do not depend on the ray are computed once per quad.
   __attribute__((target("avx"))) static std::uint64_t leaf(const Quad* quads, std::uint32_t count, std::uint32_t skip,
@@ -375,11 +382,8 @@ struct OcclusionTester::AvxLanes {
         ac[k] = _mm256_load_pd(t.ac[k]);
         sv[k] = _mm256_sub_pd(_mm256_set1_pd(packet.origin[k]), _mm256_load_pd(t.a[k]));  // origin − a
       }
-      // q = s × ab, along = ac·q
       __m256d qv[3];
-      qv[0] = _mm256_sub_pd(_mm256_mul_pd(sv[1], ab[2]), _mm256_mul_pd(sv[2], ab[1]));
-      qv[1] = _mm256_sub_pd(_mm256_mul_pd(sv[2], ab[0]), _mm256_mul_pd(sv[0], ab[2]));
-      qv[2] = _mm256_sub_pd(_mm256_mul_pd(sv[0], ab[1]), _mm256_mul_pd(sv[1], ab[0]));
+      cross(sv, ab, qv);
       const __m256d along = dot(ac, qv[0], qv[1], qv[2]);
       int lanes = 0;
       for (int lane = 0; lane < kQuad; ++lane) lanes |= (t.face[lane] != skip) << lane;
@@ -389,12 +393,11 @@ struct OcclusionTester::AvxLanes {
                               _mm256_broadcast_sd(&packet.direction[1][r]),
                               _mm256_broadcast_sd(&packet.direction[2][r])};
         // p = direction × ac; det = ab·p, u = s·p / det, v = direction·q / det.
-        const __m256d p0 = _mm256_sub_pd(_mm256_mul_pd(d[1], ac[2]), _mm256_mul_pd(d[2], ac[1]));
-        const __m256d p1 = _mm256_sub_pd(_mm256_mul_pd(d[2], ac[0]), _mm256_mul_pd(d[0], ac[2]));
-        const __m256d p2 = _mm256_sub_pd(_mm256_mul_pd(d[0], ac[1]), _mm256_mul_pd(d[1], ac[0]));
-        const __m256d det = dot(ab, p0, p1, p2);
+        __m256d p[3];
+        cross(d, ac, p);
+        const __m256d det = dot(ab, p[0], p[1], p[2]);
         const __m256d inverse = _mm256_div_pd(one, det);
-        const __m256d u = _mm256_mul_pd(dot(sv, p0, p1, p2), inverse);
+        const __m256d u = _mm256_mul_pd(dot(sv, p[0], p[1], p[2]), inverse);
         const __m256d v = _mm256_mul_pd(dot(d, qv[0], qv[1], qv[2]), inverse);
         __m256d ok = _mm256_cmp_pd(det, zero, _CMP_NEQ_UQ);
         ok = _mm256_and_pd(ok, _mm256_cmp_pd(u, zero, _CMP_NLT_UQ));
@@ -436,9 +439,7 @@ std::uint64_t OcclusionTester::blocked_rays(const Vec3& origin, const Vec3* dire
   return traverse<ScalarLanes>(packet, all, skip);
 }
 
-// Always inlined, so that in traverse_avx the lanes' AVX tests inline too: called
-// across the change of target, each test paid a call and a vzeroupper.
-// What a stacked child's visit will read first: its node, or its first triangles.
+// What a stacked child's visit will read first: its node, or its first quad.
 void OcclusionTester::prefetch_child(const Node& node, int child) const {
   __builtin_prefetch(node.count[child] == 0 ? static_cast<const void*>(&nodes_[node.first[child]])
                                             : static_cast<const void*>(&quads_[node.first[child]]));
