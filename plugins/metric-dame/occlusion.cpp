@@ -108,12 +108,12 @@ std::unique_ptr<OcclusionTester::Draft> OcclusionTester::draft(std::vector<std::
   auto node = std::make_unique<Draft>();
   node->begin = begin;
   node->end = end;
-  Box centres;
-  for (std::uint32_t i = begin; i < end; ++i) {
-    node->bounds.merge(bounds[ids[i]]);
-    centres.add(centroids[ids[i]]);
+  if (end - begin <= kLeafSize) {
+    for (std::uint32_t i = begin; i < end; ++i) node->bounds.merge(bounds[ids[i]]);
+    return node;
   }
-  if (end - begin <= kLeafSize) return node;
+  Box centres;
+  for (std::uint32_t i = begin; i < end; ++i) centres.add(centroids[ids[i]]);
   const std::uint32_t middle = split(ids, begin, end, centroids, bounds, centres, depth < kSahDepth);
   auto left = [&] { node->left = draft(ids, begin, middle, centroids, bounds, depth + 1, parallel); };
   auto right = [&] { node->right = draft(ids, middle, end, centroids, bounds, depth + 1, parallel); };
@@ -123,6 +123,9 @@ std::unique_ptr<OcclusionTester::Draft> OcclusionTester::draft(std::vector<std::
     left();
     right();
   }
+  // The union of the children's boxes is the union of the faces' boxes, exactly.
+  node->bounds = node->left->bounds;
+  node->bounds.merge(node->right->bounds);
   return node;
 }
 
