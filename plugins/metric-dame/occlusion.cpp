@@ -11,6 +11,8 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
+
+#include "avx512_warnings.h"
 #define MESHQA_AVX_LANES 1
 #endif
 
@@ -86,8 +88,9 @@ OcclusionTester::OcclusionTester(const Mesh& mesh, Kernel kernel, bool parallel)
   nodes_.shrink_to_fit();
 #ifdef MESHQA_AVX_LANES
   vector_ = kernel == Kernel::Widest && __builtin_cpu_supports("avx");
+  wide_ = vector_ && __builtin_cpu_supports("avx512f");
 #else
-  vector_ = false;
+  vector_ = wide_ = false;
   (void)kernel;
 #endif
 }
@@ -415,6 +418,77 @@ struct OcclusionTester::AvxLanes {
     return hit;
   }
 };
+
+// The AVX tests, except that the triangles of two quads at a time are tested in
+// eight lanes (a leaf of eight faces is two quads).
+MESHQA_AVX512_WARNINGS_OFF
+struct OcclusionTester::Avx512Lanes {
+  __attribute__((target("avx512f"))) static void entering_children(const Node& node, const Packet& packet,
+                                                                  std::uint64_t rays, std::uint64_t* out) {
+    AvxLanes::entering_children(node, packet, rays, out);
+  }
+
+  __attribute__((target("avx512f"))) static __m512d dot(const __m512d* w, __m512d x, __m512d y, __m512d z) {
+    return _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(w[0], x), _mm512_mul_pd(w[1], y)), _mm512_mul_pd(w[2], z));
+  }
+
+  __attribute__((target("avx512f"))) static void cross(const __m512d* a, const __m512d* b, __m512d* out) {
+    out[0] = _mm512_sub_pd(_mm512_mul_pd(a[1], b[2]), _mm512_mul_pd(a[2], b[1]));
+    out[1] = _mm512_sub_pd(_mm512_mul_pd(a[2], b[0]), _mm512_mul_pd(a[0], b[2]));
+    out[2] = _mm512_sub_pd(_mm512_mul_pd(a[0], b[1]), _mm512_mul_pd(a[1], b[0]));
+  }
+
+  // Quads i and i + 1 of a coordinate array in the low and high lanes.
+  __attribute__((target("avx512f"))) static __m512d pair(const double (&low)[kQuad], const double (&high)[kQuad]) {
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(low)), _mm256_load_pd(high), 1);
+  }
+
+  __attribute__((target("avx512f"))) static std::uint64_t leaf(const Quad* quads, std::uint32_t count,
+                                                              std::uint32_t skip, const Packet& packet,
+                                                              std::uint64_t rays) {
+    const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+    std::uint64_t hit = 0;
+    std::uint32_t i = 0;
+    for (; i + 1 < count && rays; i += 2) {
+      const Quad &low = quads[i], &high = quads[i + 1];
+      __m512d ab[3], ac[3], sv[3];
+      for (int k = 0; k < 3; ++k) {
+        ab[k] = pair(low.ab[k], high.ab[k]);
+        ac[k] = pair(low.ac[k], high.ac[k]);
+        sv[k] = _mm512_sub_pd(_mm512_set1_pd(packet.origin[k]), pair(low.a[k], high.a[k]));  // origin − a
+      }
+      __m512d qv[3];
+      cross(sv, ab, qv);
+      const __m512d along = dot(ac, qv[0], qv[1], qv[2]);
+      unsigned lanes = 0;
+      for (int lane = 0; lane < kQuad; ++lane)
+        lanes |= static_cast<unsigned>(low.face[lane] != skip) << lane |
+                 static_cast<unsigned>(high.face[lane] != skip) << (lane + kQuad);
+      for (std::uint64_t left = rays; left != 0; left &= left - 1) {
+        const int r = __builtin_ctzll(left);
+        const __m512d d[3] = {_mm512_set1_pd(packet.direction[0][r]), _mm512_set1_pd(packet.direction[1][r]),
+                              _mm512_set1_pd(packet.direction[2][r])};
+        __m512d p[3];
+        cross(d, ac, p);
+        const __m512d det = dot(ab, p[0], p[1], p[2]);
+        const __m512d inverse = _mm512_div_pd(one, det);
+        const __m512d u = _mm512_mul_pd(dot(sv, p[0], p[1], p[2]), inverse);
+        const __m512d v = _mm512_mul_pd(dot(d, qv[0], qv[1], qv[2]), inverse);
+        __mmask8 ok = _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(lanes), det, zero, _CMP_NEQ_UQ);
+        ok = _mm512_mask_cmp_pd_mask(ok, u, zero, _CMP_NLT_UQ);
+        ok = _mm512_mask_cmp_pd_mask(ok, u, one, _CMP_NGT_UQ);
+        ok = _mm512_mask_cmp_pd_mask(ok, v, zero, _CMP_NLT_UQ);
+        ok = _mm512_mask_cmp_pd_mask(ok, _mm512_add_pd(u, v), one, _CMP_NGT_UQ);
+        ok = _mm512_mask_cmp_pd_mask(ok, _mm512_mul_pd(along, inverse), zero, _CMP_GT_OQ);
+        hit |= static_cast<std::uint64_t>(ok != 0) << r;
+      }
+      rays &= ~hit;
+    }
+    if (i < count && rays) hit |= AvxLanes::leaf(quads + i, count - i, skip, packet, rays);
+    return hit;
+  }
+};
+MESHQA_AVX512_WARNINGS_ON
 #endif
 
 std::vector<std::uint32_t> OcclusionTester::faces_in_leaf_order() const {
@@ -437,6 +511,7 @@ std::uint64_t OcclusionTester::blocked_rays(const Vec3& origin, const Vec3* dire
   const Packet packet(origin, directions, count);
   const std::uint64_t all = count == kPacket ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
 #ifdef MESHQA_AVX_LANES
+  if (wide_) return traverse_avx512(packet, all, skip);
   if (vector_) return traverse_avx(packet, all, skip);
 #endif
   return traverse<ScalarLanes>(packet, all, skip);
@@ -489,6 +564,14 @@ __attribute__((target("avx"))) std::uint64_t OcclusionTester::traverse_avx(const
                                                                            std::uint32_t skip) const {
   return traverse<AvxLanes>(packet, all, skip);
 }
+
+MESHQA_AVX512_WARNINGS_OFF
+__attribute__((target("avx512f"))) std::uint64_t OcclusionTester::traverse_avx512(const Packet& packet,
+                                                                                 std::uint64_t all,
+                                                                                 std::uint32_t skip) const {
+  return traverse<Avx512Lanes>(packet, all, skip);
+}
+MESHQA_AVX512_WARNINGS_ON
 #endif
 
 }  // namespace meshqa

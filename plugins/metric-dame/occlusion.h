@@ -19,9 +19,9 @@ class OcclusionTester {
   using Vec3 = std::array<double, 3>;
 
   // Which code tests a packet against boxes and triangles: a ray against four boxes
-  // or four triangles at a time in AVX lanes where the processor has them, or one
-  // ray against one at a time. Both compute the same operations in the same order,
-  // so they give the same answers.
+  // or four triangles at a time in AVX lanes where the processor has them (eight
+  // triangles with AVX-512), or one ray against one at a time. All compute the same
+  // operations in the same order, so they give the same answers.
   enum class Kernel { Widest, Scalar };
 
   // Indexes every face of the mesh (face indices must be dense: no removed faces),
@@ -87,12 +87,15 @@ class OcclusionTester {
                              bool by_area);
   struct Packet;       // the rays of one blocked_rays call, laid out for the lanes
   struct ScalarLanes;  // box and triangle tests, one ray at a time
-  struct AvxLanes;     // the same, four rays at a time
+  struct AvxLanes;     // the same, a ray against four boxes or four triangles at a time
+  struct Avx512Lanes;  // AvxLanes, but a ray against the eight triangles of two quads at a time
   template <class Lanes>
   std::uint64_t traverse(const Packet& packet, std::uint64_t all, std::uint32_t skip) const;
   std::uint64_t traverse_avx(const Packet& packet, std::uint64_t all, std::uint32_t skip) const;
+  std::uint64_t traverse_avx512(const Packet& packet, std::uint64_t all, std::uint32_t skip) const;
 
-  bool vector_;
+  bool vector_;  // AVX lanes
+  bool wide_;    // and AVX-512 lanes for the triangles
 
   std::vector<Node> nodes_;
   std::vector<Quad> quads_;  // in leaf order
