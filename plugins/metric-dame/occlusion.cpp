@@ -424,7 +424,7 @@ struct OcclusionTester::AvxLanes {
 MESHQA_AVX512_WARNINGS_OFF
 struct OcclusionTester::Avx512Lanes {
   __attribute__((target("avx512f"))) static void entering_children(const Node& node, const Packet& packet,
-                                                                  std::uint64_t rays, std::uint64_t* out) {
+                                                                   std::uint64_t rays, std::uint64_t* out) {
     AvxLanes::entering_children(node, packet, rays, out);
   }
 
@@ -444,8 +444,8 @@ struct OcclusionTester::Avx512Lanes {
   }
 
   __attribute__((target("avx512f"))) static std::uint64_t leaf(const Quad* quads, std::uint32_t count,
-                                                              std::uint32_t skip, const Packet& packet,
-                                                              std::uint64_t rays) {
+                                                               std::uint32_t skip, const Packet& packet,
+                                                               std::uint64_t rays) {
     const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
     std::uint64_t hit = 0;
     std::uint32_t i = 0;
@@ -462,8 +462,8 @@ struct OcclusionTester::Avx512Lanes {
       const __m512d along = dot(ac, qv[0], qv[1], qv[2]);
       unsigned lanes = 0;
       for (int lane = 0; lane < kQuad; ++lane)
-        lanes |= static_cast<unsigned>(low.face[lane] != skip) << lane |
-                 static_cast<unsigned>(high.face[lane] != skip) << (lane + kQuad);
+        lanes |= static_cast<unsigned>(low.face[lane] != skip) << lane | static_cast<unsigned>(high.face[lane] != skip)
+                                                                             << (lane + kQuad);
       for (std::uint64_t left = rays; left != 0; left &= left - 1) {
         const int r = __builtin_ctzll(left);
         const __m512d d[3] = {_mm512_set1_pd(packet.direction[0][r]), _mm512_set1_pd(packet.direction[1][r]),
@@ -567,8 +567,8 @@ __attribute__((target("avx"))) std::uint64_t OcclusionTester::traverse_avx(const
 
 MESHQA_AVX512_WARNINGS_OFF
 __attribute__((target("avx512f"))) std::uint64_t OcclusionTester::traverse_avx512(const Packet& packet,
-                                                                                 std::uint64_t all,
-                                                                                 std::uint32_t skip) const {
+                                                                                  std::uint64_t all,
+                                                                                  std::uint32_t skip) const {
   return traverse<Avx512Lanes>(packet, all, skip);
 }
 MESHQA_AVX512_WARNINGS_ON
