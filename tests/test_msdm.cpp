@@ -13,6 +13,7 @@
 #include "exp_lanes.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
+#include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
 #include "msdm.h"
 #include "msdm2.h"
@@ -21,6 +22,7 @@
 #include "sphere_walk.h"
 #include "surface_graph.h"
 #include "test_meshes.h"
+#include "window_walk.h"
 
 namespace meshqa {
 namespace {
@@ -461,6 +463,84 @@ TEST(Msdm, CancellationStopsTheComputation) {
   Progress progress;
   progress.request_cancel();
   EXPECT_THROW(compute_msdm(bunny, bunny, {}, progress), Cancelled);
+}
+
+// A disc around a vertex of `spokes` neighbours, with a second ring outside: the
+// centre's edges fill several groups of vector lanes.
+Mesh fan(int spokes) {
+  Mesh mesh;
+  const Vertex centre = mesh.add_vertex(Point(0, 0, 0));
+  std::vector<Vertex> inner, outer;
+  for (int i = 0; i < spokes; ++i) {
+    const double a = 2 * M_PI * i / spokes, b = 2 * M_PI * (i + 0.5) / spokes;
+    inner.push_back(mesh.add_vertex(Point(std::cos(a), std::sin(a), 0.1 * (i % 3))));
+    outer.push_back(mesh.add_vertex(Point(2 * std::cos(b), 2 * std::sin(b), -0.2 * (i % 2))));
+  }
+  for (int i = 0; i < spokes; ++i) {
+    const int j = (i + 1) % spokes;
+    mesh.add_face(centre, inner[i], inner[j]);
+    mesh.add_face(inner[i], outer[i], inner[j]);
+    mesh.add_face(inner[j], outer[i], outer[j]);
+  }
+  return mesh;
+}
+
+void expect_same_samples(const WindowSamples& a, const WindowSamples& b, const std::string& where) {
+  ASSERT_EQ(a.size(), b.size()) << where;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.value[i], b.value[i]) << where << ", sample " << i;
+    ASSERT_EQ(a.at.x[i], b.at.x[i]) << where << ", sample " << i;
+    ASSERT_EQ(a.at.y[i], b.at.y[i]) << where << ", sample " << i;
+    ASSERT_EQ(a.at.z[i], b.at.z[i]) << where << ", sample " << i;
+  }
+}
+
+// Where the processor has AVX-512 the windows are walked in its lanes; they must
+// hold the plain walk's samples, in its order, to the bit (elsewhere both are the
+// plain walk).
+TEST(MsdmWindows, VectorWalkGivesThePlainWalksSamples) {
+  const Mesh bunny = test::data_mesh("bunny2503.off");
+  const Mesh open = cylinder(1.0, 24, 12);
+  const Mesh disc = fan(21);
+  const std::pair<Mesh, Mesh> pairs[] = {
+      {bunny, smoothed(bunny, 0.3)}, {open, smoothed(open, 0.5)}, {disc, smoothed(disc, 0.5)}};
+  for (const auto& [reference, distorted] : pairs) {
+    const SurfaceGraph a = make_surface_graph(reference), b = make_surface_graph(distorted, a);
+    Progress progress;
+    const double extent = max_dimension(reference);
+    const std::vector<double> fa = mean_absolute_curvature(a, 0.01 * extent, EdgeRule::MeppOutward, progress);
+    const std::vector<double> fb = mean_absolute_curvature(b, 0.01 * extent, EdgeRule::MeppOutward, progress);
+    const WindowMesh wide_a(a, fa), wide_b(b, fb);
+    const WindowMesh plain_a(a, fa, WindowMesh::Kernel::Scalar), plain_b(b, fb, WindowMesh::Kernel::Scalar);
+    EXPECT_FALSE(plain_a.vectorised());
+    WindowWalker wide, plain;
+    WindowSamples wa, wb, pa, pb;
+    for (double radius : {0.015, 0.05, 0.4, 3.0})
+      for (std::uint32_t v = 0; v < a.vertex_count(); ++v) {
+        wide.collect(wide_a, wide_b, v, radius * extent, wa, wb);
+        plain.collect(plain_a, plain_b, v, radius * extent, pa, pb);
+        const std::string where = "radius " + std::to_string(radius) + ", vertex " + std::to_string(v);
+        expect_same_samples(wa, pa, where + ", reference");
+        expect_same_samples(wb, pb, where + ", distorted");
+      }
+  }
+}
+
+TEST(MsdmWindows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
+  // Two vertices joined by two edges: the lanes would stack the neighbour twice.
+  SurfaceGraph graph;
+  graph.xyz = {0, 0, 0, 1, 0, 0};
+  graph.first = {0, 2, 4};
+  graph.neighbour = {1, 1, 0, 0};
+  graph.dihedral = {0, 0, 0, 0};
+  graph.mesh_index = graph.graph_index = {0, 1};
+  const std::vector<double> field = {1, 2};
+  EXPECT_FALSE(WindowMesh(graph, field).vectorised());
+  WindowWalker walker;
+  WindowSamples a, b;
+  const WindowMesh mesh(graph, field);
+  walker.collect(mesh, mesh, 0, 2.0, a, b);
+  EXPECT_EQ(a.size(), 2u);  // the centre's two edges; the neighbour's point back inwards
 }
 
 TEST(Msdm, RefusesBadParameters) {

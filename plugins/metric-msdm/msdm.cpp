@@ -19,52 +19,22 @@
 #include "rank_pairing.h"
 #include "sphere_walk.h"
 #include "surface_graph.h"
+#include "window_walk.h"
 
 namespace meshqa {
 namespace {
 
 constexpr double kStructureWeight = 0.5;  // MEPP: weight of S against L and C
 
-// The samples of one window in walk order: curvature and position.
-struct Samples {
-  std::vector<double> value;
-  SamplePoints at;
-  std::size_t size() const { return value.size(); }
-  void clear() {
-    value.clear();
-    at.x.clear(), at.y.clear(), at.z.clear();
-  }
-  void add(double curvature, double x, double y, double z) {
-    value.push_back(curvature);
-    at.x.push_back(x), at.y.push_back(y), at.z.push_back(z);
-  }
-};
+using Samples = WindowSamples;
 
 struct Scratch {
-  WalkBuffers walk;
+  WindowWalker walker;
   Samples reference, distorted;
   std::vector<double> reference_weight, distorted_weight;
   RankPairing pairing;
   std::vector<std::uint32_t> pair;  // of one half of the covariance at a time
 };
-
-// One sample per walked edge, as MEPP: the end vertex when it is inside the ball,
-// else the point where the edge leaves the ball, with the curvature interpolated.
-void collect(const SurfaceGraph& graph, const std::vector<double>& field, std::uint32_t v, double radius, Scratch& s,
-             Samples& out) {
-  out.clear();
-  walk_ball(graph, v, radius, EdgeRule::MeppOutward, s.walk, [&](const WalkedEdge& e) {
-    if (e.reached) {
-      const double* q = graph.position(e.to);
-      out.add(field[e.to], q[0], q[1], q[2]);
-      return;
-    }
-    const double t = e.fraction;
-    const double* p = graph.position(e.from);
-    out.add((1 - t) * field[e.from] + t * field[e.to], p[0] + t * e.edge[0], p[1] + t * e.edge[1],
-            p[2] + t * e.edge[2]);
-  });
-}
 
 void gaussian_weights(const Samples& samples, const double* centre, double sigma, std::vector<double>& w) {
   const double k = 1.0 / (2.0 * sigma * sigma);
@@ -113,13 +83,12 @@ double half_covariance(const Samples& from, const std::vector<double>& w, double
 struct Fields {
   const SurfaceGraph& reference;
   const SurfaceGraph& distorted;
-  const std::vector<double>& reference_curvature;
-  const std::vector<double>& distorted_curvature;
+  const WindowMesh& reference_windows;
+  const WindowMesh& distorted_windows;
 };
 
 double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma, Scratch& s) {
-  collect(f.reference, f.reference_curvature, v, radius, s, s.reference);
-  collect(f.distorted, f.distorted_curvature, v, radius, s, s.distorted);
+  s.walker.collect(f.reference_windows, f.distorted_windows, v, radius, s.reference, s.distorted);
   if (s.reference.size() == 0 || s.distorted.size() == 0) return 0;  // isolated vertex
   gaussian_weights(s.reference, f.reference.position(v), sigma, s.reference_weight);
   gaussian_weights(s.distorted, f.distorted.position(v), sigma, s.distorted_weight);
@@ -175,7 +144,9 @@ MsdmResult compute_msdm(const Mesh& reference, const Mesh& distorted, const Msdm
   const std::vector<double> distorted_curvature = curvature_field(distorted_graph, h, maxdim, progress);
 
   progress.set_stage("local statistics", 0.1, 1.0);
-  const Fields fields{reference_graph, distorted_graph, reference_curvature, distorted_curvature};
+  const WindowMesh reference_windows(reference_graph, reference_curvature);
+  const WindowMesh distorted_windows(distorted_graph, distorted_curvature);
+  const Fields fields{reference_graph, distorted_graph, reference_windows, distorted_windows};
   const double radius = params.window_radius * maxdim;
   const double sigma = params.sigma * maxdim;
   const std::size_t n = reference_graph.vertex_count();

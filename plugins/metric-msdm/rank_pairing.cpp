@@ -184,7 +184,7 @@ std::size_t window_offsets(RankPairing::Kernel kernel, const SamplePoints& from,
 }
 
 // `values` with `front` +∞ before and `back` after.
-void pad(const std::vector<double>& values, std::size_t front, std::size_t back, std::vector<double>& padded) {
+void pad(const SampleArray& values, std::size_t front, std::size_t back, SampleArray& padded) {
   padded.resize(front + values.size() + back);  // each part written once
   const auto middle = padded.begin() + static_cast<std::ptrdiff_t>(front);
   std::fill(padded.begin(), middle, kInfinity);

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The samples of MSDM's local windows: MEPP's depth-first walk of the ball around a
+// vertex (walk_ball with the outward rule), one sample per walked edge. Walks the
+// window of a vertex on both meshes at once; in its own translation unit so that it
+// can be compiled for vector units (see CMakeLists.txt).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "rank_pairing.h"
+#include "sphere_walk.h"
+#include "surface_graph.h"
+
+namespace meshqa {
+
+// The samples of one window in walk order: curvature and position.
+struct WindowSamples {
+  SampleArray value;
+  SamplePoints at;
+  std::size_t size() const { return value.size(); }
+};
+
+// One mesh's side of the windows: its graph, its curvature field and, for the
+// vector walk, a copy of each neighbour's position and curvature per edge slot, so
+// that a vertex's neighbours are read from consecutive memory (gathering them from
+// the vertex arrays made the walk about a third slower).
+class WindowMesh {
+ public:
+  // Which code walks the windows: AVX-512 lanes where the processor has them (and
+  // no vertex lists a neighbour twice), or plain code; both give the same samples,
+  // which the tests compare.
+  enum class Kernel { Widest, Scalar };
+  WindowMesh(const SurfaceGraph& graph, const std::vector<double>& field, Kernel kernel = Kernel::Widest);
+
+  const SurfaceGraph& graph() const { return graph_; }
+  const std::vector<double>& field() const { return field_; }
+  bool vectorised() const { return vectorised_; }
+  const double* slot_x() const { return slot_x_.data(); }
+  const double* slot_y() const { return slot_y_.data(); }
+  const double* slot_z() const { return slot_z_.data(); }
+  const double* slot_value() const { return slot_value_.data(); }
+
+ private:
+  const SurfaceGraph& graph_;
+  const std::vector<double>& field_;
+  bool vectorised_ = false;
+  std::vector<double> slot_x_, slot_y_, slot_z_, slot_value_;  // empty for plain code
+};
+
+// Per-thread scratch of the window walks. Reuse one per thread.
+class WindowWalker {
+ public:
+  // The windows of radius `radius` around vertex `centre` of both meshes (numbered
+  // alike), in MEPP's walk order.
+  void collect(const WindowMesh& a, const WindowMesh& b, std::uint32_t centre, double radius, WindowSamples& out_a,
+               WindowSamples& out_b);
+
+  // Stamps and a stack of one walk; the stack has room for every vertex and for
+  // one full vector store past it.
+  struct Buffers {
+    std::vector<std::uint32_t> seen, stack;
+    std::uint32_t epoch = 0;
+    std::uint32_t begin(std::size_t n);
+  };
+
+ private:
+  WalkBuffers plain_;
+  Buffers vector_a_, vector_b_;
+};
+
+}  // namespace meshqa
