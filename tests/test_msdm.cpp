@@ -666,5 +666,30 @@ TEST(ExpLanes, EveryKernelGivesTheSameBits) {
   EXPECT_EQ(0, std::memcmp(widest.data(), scalar.data(), all.size() * sizeof(double)));
 }
 
+// The Gaussian weights in one pass (the exponents and the exponential in the same
+// lanes) give the bits of the exponents' plain loop followed by the plain
+// exponential, for every tail length.
+TEST(ExpLanes, GaussianWeightsInOnePassGiveTheSameBits) {
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  std::vector<double> x(70), y(70), z(70);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = coordinate(random), y[i] = coordinate(random), z[i] = coordinate(random);
+  for (double scale : {0.5, 40.0, 1e5})
+    for (std::size_t n = 0; n <= x.size(); ++n) {
+      const GaussianPoints points{x.data(), y.data(), z.data(), n, {0.25, -1.0, 2.0}, scale};
+      std::vector<double> fused(n), plain(n), expected(n);
+      gaussian_weights(points, fused.data(), ExpKernel::Widest);
+      gaussian_weights(points, plain.data(), ExpKernel::Scalar);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double dx = x[i] - 0.25, dy = y[i] + 1.0, dz = z[i] - 2.0;
+        expected[i] = -(dx * dx + dy * dy + dz * dz) * scale;
+      }
+      exp_lanes(expected.data(), expected.data(), n, ExpKernel::Scalar);
+      EXPECT_EQ(0, std::memcmp(fused.data(), expected.data(), n * sizeof(double))) << n << " points, scale " << scale;
+      EXPECT_EQ(0, std::memcmp(plain.data(), expected.data(), n * sizeof(double))) << n << " points, scale " << scale;
+    }
+}
+
 }  // namespace
 }  // namespace meshqa

@@ -129,32 +129,71 @@ __attribute__((target("avx512f"))) __m512d power_of_two_avx512(__m512d m) {
   return _mm512_castsi512_pd(_mm512_slli_epi64(_mm512_castpd_si512(biased), 52));
 }
 
-__attribute__((target("avx512f"))) void exp_avx512(const double* x, double* y, std::size_t n) {
+__attribute__((target("avx512f"))) inline __m512d exp_lane8(__m512d v) {
   const __m512d shifter = _mm512_set1_pd(kShifter);
+  const __m512d c = _mm512_max_pd(_mm512_min_pd(v, _mm512_set1_pd(kHighest)), _mm512_set1_pd(kLowest));
+  const __m512d m = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(c, _mm512_set1_pd(kLog2e)), shifter), shifter);
+  const __m512d r = _mm512_sub_pd(_mm512_sub_pd(c, _mm512_mul_pd(m, _mm512_set1_pd(kLn2High))),
+                                  _mm512_mul_pd(m, _mm512_set1_pd(kLn2Low)));
+  __m512d p = _mm512_set1_pd(kTaylor[0]);
+  for (int k = 1; k < kDegree - 1; ++k) p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(kTaylor[k]));
+  p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
+  p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
+  const __m512d half = _mm512_sub_pd(
+      _mm512_add_pd(_mm512_sub_pd(_mm512_mul_pd(m, _mm512_set1_pd(0.5)), _mm512_set1_pd(0.25)), shifter), shifter);
+  const __m512d e =
+      _mm512_mul_pd(_mm512_mul_pd(p, power_of_two_avx512(half)), power_of_two_avx512(_mm512_sub_pd(m, half)));
+  return _mm512_mask_mov_pd(e, _mm512_cmp_pd_mask(v, v, _CMP_UNORD_Q), v);
+}
+
+__attribute__((target("avx512f"))) void exp_avx512(const double* x, double* y, std::size_t n) {
   std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    const __m512d v = _mm512_loadu_pd(x + i);
-    const __m512d c = _mm512_max_pd(_mm512_min_pd(v, _mm512_set1_pd(kHighest)), _mm512_set1_pd(kLowest));
-    const __m512d m = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(c, _mm512_set1_pd(kLog2e)), shifter), shifter);
-    const __m512d r = _mm512_sub_pd(_mm512_sub_pd(c, _mm512_mul_pd(m, _mm512_set1_pd(kLn2High))),
-                                    _mm512_mul_pd(m, _mm512_set1_pd(kLn2Low)));
-    __m512d p = _mm512_set1_pd(kTaylor[0]);
-    for (int k = 1; k < kDegree - 1; ++k) p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(kTaylor[k]));
-    p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
-    p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
-    const __m512d half = _mm512_sub_pd(
-        _mm512_add_pd(_mm512_sub_pd(_mm512_mul_pd(m, _mm512_set1_pd(0.5)), _mm512_set1_pd(0.25)), shifter), shifter);
-    const __m512d e =
-        _mm512_mul_pd(_mm512_mul_pd(p, power_of_two_avx512(half)), power_of_two_avx512(_mm512_sub_pd(m, half)));
-    _mm512_storeu_pd(y + i, _mm512_mask_mov_pd(e, _mm512_cmp_pd_mask(v, v, _CMP_UNORD_Q), v));
-  }
+  for (; i + 8 <= n; i += 8) _mm512_storeu_pd(y + i, exp_lane8(_mm512_loadu_pd(x + i)));
   exp_avx2(x + i, y + i, n - i);
+}
+
+// gaussian_weight_exponents and the exponential in one pass over eight lanes.
+__attribute__((target("avx512f"))) std::size_t gaussian_avx512(const GaussianPoints& p, double* w) {
+  const __m512d cx = _mm512_set1_pd(p.centre[0]), cy = _mm512_set1_pd(p.centre[1]), cz = _mm512_set1_pd(p.centre[2]);
+  const __m512d k = _mm512_set1_pd(p.scale);
+  const __m512d sign = _mm512_set1_pd(-0.0);
+  std::size_t i = 0;
+  for (; i + 8 <= p.n; i += 8) {
+    const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(p.x + i), cx);
+    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(p.y + i), cy);
+    const __m512d dz = _mm512_sub_pd(_mm512_loadu_pd(p.z + i), cz);
+    const __m512d d2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __m512d exponent =
+        _mm512_mul_pd(_mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(d2), _mm512_castpd_si512(sign))), k);
+    _mm512_storeu_pd(w + i, exp_lane8(exponent));
+  }
+  return i;
 }
 MESHQA_AVX512_WARNINGS_ON
 
 #endif
 
 }  // namespace
+
+void gaussian_weight_exponents(const GaussianPoints& p, double* w) {
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double d[3] = {p.x[i] - p.centre[0], p.y[i] - p.centre[1], p.z[i] - p.centre[2]};
+    w[i] = -(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * p.scale;
+  }
+}
+
+void gaussian_weights(const GaussianPoints& p, double* w, ExpKernel kernel) {
+  std::size_t done = 0;
+#ifdef MESHQA_X86_KERNELS
+  static const bool avx2 = __builtin_cpu_supports("avx2"), avx512 = __builtin_cpu_supports("avx512f");
+  if (kernel == ExpKernel::Widest && avx512 && avx2) done = gaussian_avx512(p, w);
+#endif
+  const GaussianPoints rest{p.x + done, p.y + done, p.z + done, p.n - done, {p.centre[0], p.centre[1], p.centre[2]},
+                            p.scale};
+  gaussian_weight_exponents(rest, w + done);
+  exp_lanes(w + done, w + done, p.n - done, kernel);
+}
 
 void exp_lanes(const double* x, double* y, std::size_t n, ExpKernel kernel) {
 #ifdef MESHQA_X86_KERNELS

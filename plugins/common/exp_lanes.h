@@ -20,4 +20,21 @@ enum class ExpKernel { Widest, Avx2, Sse2, Scalar };
 // for NaN.
 void exp_lanes(const double* x, double* y, std::size_t n, ExpKernel kernel = ExpKernel::Widest);
 
+// n points as coordinate arrays, around a centre, with the scale of their Gaussian.
+struct GaussianPoints {
+  const double* x;
+  const double* y;
+  const double* z;
+  std::size_t n;
+  double centre[3];
+  double scale;  // 1 / (2σ²)
+};
+
+// w[i] = −‖p_i − centre‖² · scale, the distance squared as (dx² + dy²) + dz².
+void gaussian_weight_exponents(const GaussianPoints& points, double* w);
+
+// w[i] = e^(−‖p_i − centre‖² · scale): the exponents above, then exp_lanes, in one
+// pass where the kernel allows (the same bits either way).
+void gaussian_weights(const GaussianPoints& points, double* w, ExpKernel kernel = ExpKernel::Widest);
+
 }  // namespace meshqa

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "curvature.h"
 #include "exp_lanes.h"
@@ -31,53 +32,94 @@ using Samples = WindowSamples;
 struct Scratch {
   WindowWalker walker;
   Samples reference, distorted;
-  std::vector<double> reference_weight, distorted_weight;
+  // Gaussian weights: of each window around its own mesh's vertex, and of the
+  // reference window around the distorted mesh's vertex.
+  std::vector<double> reference_weight, distorted_weight, reference_weight_across;
   RankPairing pairing;
-  std::vector<std::uint32_t> pair;  // of one half of the covariance at a time
+  std::vector<std::uint32_t> reference_pair, distorted_pair;  // each sample's partner in the other window
 };
 
 void gaussian_weights(const Samples& samples, const double* centre, double sigma, std::vector<double>& w) {
-  const double k = 1.0 / (2.0 * sigma * sigma);
   const SamplePoints& p = samples.at;
   w.resize(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double d[3] = {p.x[i] - centre[0], p.y[i] - centre[1], p.z[i] - centre[2]};
-    w[i] = -(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * k;
-  }
-  exp_lanes(w.data(), w.data(), w.size());
+  const GaussianPoints points{p.x.data(),
+                              p.y.data(),
+                              p.z.data(),
+                              samples.size(),
+                              {centre[0], centre[1], centre[2]},
+                              1.0 / (2.0 * sigma * sigma)};
+  meshqa::gaussian_weights(points, w.data());
+}
+
+// The sums below run over both windows side by side: each in its own order, as it
+// would alone, but with two chains of additions in flight instead of one.
+struct WeightedSums {
+  double weight = 0, sum = 0;
+  void add(double w, double x) { weight += w, sum += w * x; }
+};
+
+// add_a(i) for i < a and add_b(i) for i < b, in one loop where both run.
+template <class AddA, class AddB>
+void side_by_side(std::size_t a, AddA&& add_a, std::size_t b, AddB&& add_b) {
+  const std::size_t both = std::min(a, b);
+  for (std::size_t i = 0; i < both; ++i) add_a(i), add_b(i);
+  for (std::size_t i = both; i < a; ++i) add_a(i);
+  for (std::size_t i = both; i < b; ++i) add_b(i);
 }
 
 struct Moments {
   double mean = 0, variance = 0, deviation = 0;
 };
 
-Moments weighted_moments(const Samples& samples, const std::vector<double>& w) {
-  double sw = 0, sum = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) sw += w[i], sum += w[i] * samples.value[i];
-  Moments m;
-  m.mean = sum / sw;
-  double var = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double d = samples.value[i] - m.mean;
-    var += w[i] * d * d;
-  }
-  m.variance = var / sw;
-  m.deviation = std::sqrt(m.variance);
-  return m;
+// Weighted mean, variance and deviation of the curvature of both windows.
+std::pair<Moments, Moments> weighted_moments(const Samples& a, const std::vector<double>& wa, const Samples& b,
+                                             const std::vector<double>& wb) {
+  WeightedSums sa, sb;
+  side_by_side(
+      a.size(), [&](std::size_t i) { sa.add(wa[i], a.value[i]); }, b.size(),
+      [&](std::size_t i) { sb.add(wb[i], b.value[i]); });
+  Moments ma, mb;
+  ma.mean = sa.sum / sa.weight;
+  mb.mean = sb.sum / sb.weight;
+  double va = 0, vb = 0;
+  side_by_side(
+      a.size(),
+      [&](std::size_t i) {
+        const double d = a.value[i] - ma.mean;
+        va += wa[i] * d * d;
+      },
+      b.size(),
+      [&](std::size_t i) {
+        const double d = b.value[i] - mb.mean;
+        vb += wb[i] * d * d;
+      });
+  ma.variance = va / sa.weight, mb.variance = vb / sb.weight;
+  ma.deviation = std::sqrt(ma.variance), mb.deviation = std::sqrt(mb.variance);
+  return {ma, mb};
 }
 
-// Σ w_i (x_i − mean_from)(y_{pair(i)} − mean_to) / Σ w_i over the samples of `from`,
-// each paired with a sample of `to` by MEPP's rank-window matching.
-double half_covariance(const Samples& from, const std::vector<double>& w, double mean_from, const Samples& to,
-                       double mean_to, Scratch& s) {
-  std::vector<std::uint32_t>& pair = s.pair;
-  s.pairing.pair(from.at, to.at, pair);
-  double sw = 0, sum = 0;
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    sw += w[i];
-    sum += w[i] * (from.value[i] - mean_from) * (to.value[pair[i]] - mean_to);
-  }
-  return sum / sw;
+// The mean of the two halves of MEPP's covariance: Σ w_i (x_i − mean_x)(y_pair(i) −
+// mean_y) / Σ w_i over the samples of one window, each paired with a sample of the
+// other by MEPP's rank-window matching, and the same from the other window.
+double covariance(const Samples& x, const std::vector<double>& wx, double mean_x, const Samples& y,
+                  const std::vector<double>& wy, double mean_y, Scratch& s) {
+  s.pairing.pair(x.at, y.at, s.reference_pair);
+  s.pairing.pair(y.at, x.at, s.distorted_pair);
+  // (w (x − mean_x)) (y − mean_y), in MEPP's order: exactly the variance for
+  // identical windows.
+  WeightedSums from_x, from_y;
+  side_by_side(
+      x.size(),
+      [&](std::size_t i) {
+        from_x.weight += wx[i];
+        from_x.sum += wx[i] * (x.value[i] - mean_x) * (y.value[s.reference_pair[i]] - mean_y);
+      },
+      y.size(),
+      [&](std::size_t i) {
+        from_y.weight += wy[i];
+        from_y.sum += wy[i] * (y.value[i] - mean_y) * (x.value[s.distorted_pair[i]] - mean_x);
+      });
+  return (from_x.sum / from_x.weight + from_y.sum / from_y.weight) / 2;
 }
 
 struct Fields {
@@ -92,14 +134,12 @@ double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma,
   if (s.reference.size() == 0 || s.distorted.size() == 0) return 0;  // isolated vertex
   gaussian_weights(s.reference, f.reference.position(v), sigma, s.reference_weight);
   gaussian_weights(s.distorted, f.distorted.position(v), sigma, s.distorted_weight);
-  const Moments x = weighted_moments(s.reference, s.reference_weight);
-  const Moments y = weighted_moments(s.distorted, s.distorted_weight);
+  const auto [x, y] = weighted_moments(s.reference, s.reference_weight, s.distorted, s.distorted_weight);
   // MEPP weights both halves of the covariance by the distance to the distorted
   // mesh's vertex.
-  gaussian_weights(s.reference, f.distorted.position(v), sigma, s.reference_weight);
-  const double cov = (half_covariance(s.reference, s.reference_weight, x.mean, s.distorted, y.mean, s) +
-                      half_covariance(s.distorted, s.distorted_weight, y.mean, s.reference, x.mean, s)) /
-                     2;
+  gaussian_weights(s.reference, f.distorted.position(v), sigma, s.reference_weight_across);
+  const double cov =
+      covariance(s.reference, s.reference_weight_across, x.mean, s.distorted, s.distorted_weight, y.mean, s);
   // σxσy as √(σx²σy²): the same value, and exactly the covariance for identical windows.
   const double sxy = std::sqrt(x.variance * y.variance);
   const double luminance = std::abs(x.mean - y.mean) / (std::max(x.mean, y.mean) + 1);
