@@ -510,9 +510,9 @@ TEST(MsdmWindows, VectorWalkGivesThePlainWalksSamples) {
     const double extent = max_dimension(reference);
     const std::vector<double> fa = mean_absolute_curvature(a, 0.01 * extent, EdgeRule::MeppOutward, progress);
     const std::vector<double> fb = mean_absolute_curvature(b, 0.01 * extent, EdgeRule::MeppOutward, progress);
-    const WindowMesh wide_a(a, fa), wide_b(b, fb);
-    const WindowMesh plain_a(a, fa, WindowMesh::Kernel::Scalar), plain_b(b, fb, WindowMesh::Kernel::Scalar);
+    WindowMesh wide_a(a), wide_b(b), plain_a(a, WindowMesh::Kernel::Scalar), plain_b(b, WindowMesh::Kernel::Scalar);
     EXPECT_FALSE(plain_a.vectorised());
+    wide_a.set_field(fa), wide_b.set_field(fb), plain_a.set_field(fa), plain_b.set_field(fb);
     WindowWalker wide, plain;
     WindowSamples wa, wb, pa, pb;
     for (double radius : {0.015, 0.05, 0.4, 3.0})
@@ -526,6 +526,31 @@ TEST(MsdmWindows, VectorWalkGivesThePlainWalksSamples) {
   }
 }
 
+// MSDM's curvature of both meshes, walked two at a time in the vector lanes where
+// the processor has them, is each mesh's own mean_absolute_curvature to the bit.
+TEST(MsdmWindows, CurvatureOfBothMeshesMatchesEachMeshAlone) {
+  const Mesh bunny = test::data_mesh("bunny2503.off");
+  const Mesh open = cylinder(1.0, 24, 12);
+  const Mesh disc = fan(21);
+  const std::pair<Mesh, Mesh> pairs[] = {
+      {bunny, smoothed(bunny, 0.3)}, {open, smoothed(open, 0.5)}, {disc, smoothed(disc, 0.5)}};
+  for (const auto& [reference, distorted] : pairs) {
+    const SurfaceGraph a = make_surface_graph(reference), b = make_surface_graph(distorted, a);
+    const WindowMesh wide_a(a), wide_b(b);
+    const double extent = max_dimension(reference);
+    for (double radius : {0.005, 0.02, 0.3, 3.0}) {
+      Progress progress;
+      const auto [fa, fb] = mean_absolute_curvature_of_both(wide_a, wide_b, radius * extent, progress);
+      const std::vector<double> alone_a = mean_absolute_curvature(a, radius * extent, EdgeRule::MeppOutward, progress);
+      const std::vector<double> alone_b = mean_absolute_curvature(b, radius * extent, EdgeRule::MeppOutward, progress);
+      ASSERT_EQ(fa.size(), alone_a.size());
+      ASSERT_EQ(fb.size(), alone_b.size());
+      EXPECT_EQ(0, std::memcmp(fa.data(), alone_a.data(), fa.size() * sizeof(double))) << "radius " << radius;
+      EXPECT_EQ(0, std::memcmp(fb.data(), alone_b.data(), fb.size() * sizeof(double))) << "radius " << radius;
+    }
+  }
+}
+
 TEST(MsdmWindows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
   // Two vertices joined by two edges: the lanes would stack the neighbour twice.
   SurfaceGraph graph;
@@ -535,10 +560,11 @@ TEST(MsdmWindows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
   graph.dihedral = {0, 0, 0, 0};
   graph.mesh_index = graph.graph_index = {0, 1};
   const std::vector<double> field = {1, 2};
-  EXPECT_FALSE(WindowMesh(graph, field).vectorised());
+  WindowMesh mesh(graph);
+  EXPECT_FALSE(mesh.vectorised());
+  mesh.set_field(field);
   WindowWalker walker;
   WindowSamples a, b;
-  const WindowMesh mesh(graph, field);
   walker.collect(mesh, mesh, 0, 2.0, a, b);
   EXPECT_EQ(a.size(), 2u);  // the centre's two edges; the neighbour's point back inwards
 }

@@ -145,33 +145,31 @@ void for_each_vertex(const SurfaceGraph& graph, Progress& progress, Body&& body)
   });
 }
 
-// The upper triangle of Σ (β / |e|) · e eᵀ, e the clipped edge: β · |e ∩ B| · ê êᵀ.
-struct TensorSum {
-  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-
-  void add(double beta, const double* edge, double fraction) {
-    const double e[3] = {fraction * edge[0], fraction * edge[1], fraction * edge[2]};
-    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    if (!(length > 0)) return;
-    const double s = beta / length;
-    xx += s * e[0] * e[0];
-    xy += s * e[0] * e[1];
-    xz += s * e[0] * e[2];
-    yy += s * e[1] * e[1];
-    yz += s * e[1] * e[2];
-    zz += s * e[2] * e[2];
-  }
-
-  // The tensor of a ball of `radius`: the sum over the area of its disc.
-  std::array<double, 9> tensor(double radius) const {
-    const double area = M_PI * radius * radius;
-    return {xx / area, xy / area, xz / area, xy / area, yy / area, yz / area, xz / area, yz / area, zz / area};
-  }
-};
-
 double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
 
 }  // namespace
+
+void TensorSum::add(double beta, const double* edge, double fraction) {
+  const double e[3] = {fraction * edge[0], fraction * edge[1], fraction * edge[2]};
+  const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  if (!(length > 0)) return;
+  const double s = beta / length;
+  xx += s * e[0] * e[0];
+  xy += s * e[0] * e[1];
+  xz += s * e[0] * e[2];
+  yy += s * e[1] * e[1];
+  yz += s * e[1] * e[2];
+  zz += s * e[2] * e[2];
+}
+
+std::array<double, 9> TensorSum::tensor(double radius) const {
+  const double area = M_PI * radius * radius;
+  return {xx / area, xy / area, xz / area, xy / area, yy / area, yz / area, xz / area, yz / area, zz / area};
+}
+
+double mean_absolute_curvature_of(const std::array<double, 9>& tensor) {
+  return finite_or_zero(mean_absolute_principal(tensor));
+}
 
 std::array<double, 9> curvature_tensor(const SurfaceGraph& graph, std::uint32_t vertex, double radius, EdgeRule rule,
                                        WalkBuffers& buffers) {

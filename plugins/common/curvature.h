@@ -36,6 +36,21 @@ struct PrincipalCurvature {
   std::array<double, 3> dir_max{0, 0, 0};
 };
 
+// The sum of T over walked edges, its upper triangle: β · |e ∩ B| · ê êᵀ per edge,
+// as Σ (β / |e'|) · e' e'ᵀ with e' the clipped edge.
+struct TensorSum {
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  // One edge (p(to) − p(from)) clipped to `fraction` of its length; nothing for a
+  // clipped edge of no length.
+  void add(double beta, const double* edge, double fraction);
+  // The tensor of a ball of `radius`: the sum over the area of its disc.
+  std::array<double, 9> tensor(double radius) const;
+};
+
+// (|kmin| + |kmax|) / 2 of a tensor, 0 where that is not finite: one vertex's value
+// of mean_absolute_curvature below.
+double mean_absolute_curvature_of(const std::array<double, 9>& tensor);
+
 // The curvature tensor of one vertex (row-major 3×3), over the ball of `radius`.
 std::array<double, 9> curvature_tensor(const SurfaceGraph& graph, std::uint32_t vertex, double radius, EdgeRule rule,
                                        WalkBuffers& buffers);

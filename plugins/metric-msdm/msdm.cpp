@@ -150,12 +150,6 @@ double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma,
   return std::cbrt(cubes / (2 + kStructureWeight));
 }
 
-std::vector<double> curvature_field(const SurfaceGraph& graph, double radius, double maxdim, Progress& progress) {
-  std::vector<double> field = mean_absolute_curvature(graph, radius, EdgeRule::MeppOutward, progress);
-  for (double& c : field) c *= maxdim;
-  return field;
-}
-
 void check_inputs(const Mesh& reference, const Mesh& distorted, const MsdmParams& p) {
   if (!(p.curvature_radius > 0) || !(p.window_radius > 0) || !(p.sigma > 0) || !std::isfinite(p.curvature_radius) ||
       !std::isfinite(p.window_radius) || !std::isfinite(p.sigma))
@@ -178,14 +172,16 @@ MsdmResult compute_msdm(const Mesh& reference, const Mesh& distorted, const Msdm
   // Numbered like the reference, so that graph vertex v is vertex v of both meshes.
   const SurfaceGraph distorted_graph = make_surface_graph(distorted, reference_graph);
   const double h = params.curvature_radius * maxdim;
-  progress.set_stage("curvature of the reference", 0.0, 0.05);
-  const std::vector<double> reference_curvature = curvature_field(reference_graph, h, maxdim, progress);
-  progress.set_stage("curvature of the distorted mesh", 0.05, 0.1);
-  const std::vector<double> distorted_curvature = curvature_field(distorted_graph, h, maxdim, progress);
+  WindowMesh reference_windows(reference_graph), distorted_windows(distorted_graph);
+  progress.set_stage("curvature", 0.0, 0.1);
+  auto [reference_curvature, distorted_curvature] =
+      mean_absolute_curvature_of_both(reference_windows, distorted_windows, h, progress);
+  for (double& c : reference_curvature) c *= maxdim;
+  for (double& c : distorted_curvature) c *= maxdim;
+  reference_windows.set_field(reference_curvature);
+  distorted_windows.set_field(distorted_curvature);
 
   progress.set_stage("local statistics", 0.1, 1.0);
-  const WindowMesh reference_windows(reference_graph, reference_curvature);
-  const WindowMesh distorted_windows(distorted_graph, distorted_curvature);
   const Fields fields{reference_graph, distorted_graph, reference_windows, distorted_windows};
   const double radius = params.window_radius * maxdim;
   const double sigma = params.sigma * maxdim;

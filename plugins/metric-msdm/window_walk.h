@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "rank_pairing.h"
@@ -14,6 +15,8 @@
 #include "surface_graph.h"
 
 namespace meshqa {
+
+class Progress;
 
 // The samples of one window in walk order: curvature and position.
 struct WindowSamples {
@@ -28,14 +31,18 @@ struct WindowSamples {
 // the vertex arrays made the walk about a third slower).
 class WindowMesh {
  public:
-  // Which code walks the windows: AVX-512 lanes where the processor has them (and
-  // no vertex lists a neighbour twice), or plain code; both give the same samples,
-  // which the tests compare.
+  // Which code walks: AVX-512 lanes where the processor has them (and no vertex
+  // lists a neighbour twice), or plain code; both give the same samples and
+  // curvatures, which the tests compare.
   enum class Kernel { Widest, Scalar };
-  WindowMesh(const SurfaceGraph& graph, const std::vector<double>& field, Kernel kernel = Kernel::Widest);
+  explicit WindowMesh(const SurfaceGraph& graph, Kernel kernel = Kernel::Widest);
+
+  // The curvature field the windows sample (kept by reference); needed before
+  // WindowWalker::collect.
+  void set_field(const std::vector<double>& field);
 
   const SurfaceGraph& graph() const { return graph_; }
-  const std::vector<double>& field() const { return field_; }
+  const std::vector<double>& field() const { return *field_; }
   bool vectorised() const { return vectorised_; }
   const double* slot_x() const { return slot_x_.data(); }
   const double* slot_y() const { return slot_y_.data(); }
@@ -44,10 +51,17 @@ class WindowMesh {
 
  private:
   const SurfaceGraph& graph_;
-  const std::vector<double>& field_;
+  const std::vector<double>* field_ = nullptr;
   bool vectorised_ = false;
   std::vector<double> slot_x_, slot_y_, slot_z_, slot_value_;  // empty for plain code
 };
+
+// MSDM's curvature field of both meshes (numbered alike): mean_absolute_curvature
+// of each with MEPP's outward edges, the two walks of a vertex taking turns in the
+// vector lanes where both meshes have them (the same values to the bit).
+std::pair<std::vector<double>, std::vector<double>> mean_absolute_curvature_of_both(const WindowMesh& a,
+                                                                                    const WindowMesh& b, double radius,
+                                                                                    Progress& progress);
 
 // Per-thread scratch of the window walks. Reuse one per thread.
 class WindowWalker {
