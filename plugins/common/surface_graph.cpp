@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "surface_graph.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -128,6 +130,17 @@ SurfaceGraph make_surface_graph(const Mesh& mesh, const SurfaceGraph& numbering)
     throw PreconditionError("cannot number a mesh of " + std::to_string(mesh.number_of_vertices()) +
                             " vertices like one of " + std::to_string(numbering.vertex_count()));
   return build_graph(mesh, numbering.mesh_index);
+}
+
+std::pair<SurfaceGraph, SurfaceGraph> make_surface_graphs(const Mesh& mesh, const Mesh& alike) {
+  if (alike.number_of_vertices() != mesh.number_of_vertices())
+    throw PreconditionError("cannot number a mesh of " + std::to_string(alike.number_of_vertices()) +
+                            " vertices like one of " + std::to_string(mesh.number_of_vertices()));
+  const std::vector<std::uint32_t> order = morton_vertex_order(mesh);
+  std::pair<SurfaceGraph, SurfaceGraph> graphs;
+  tbb::parallel_invoke([&] { graphs.first = build_graph(mesh, order); },
+                       [&] { graphs.second = build_graph(alike, order); });
+  return graphs;
 }
 
 std::vector<double> to_mesh_order(const SurfaceGraph& graph, const std::vector<double>& values) {

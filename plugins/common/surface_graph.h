@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "geometry.h"
@@ -46,6 +47,10 @@ SurfaceGraph make_surface_graph(const Mesh& mesh);
 // The same, numbering the vertices like `numbering` (a graph of a mesh with the same
 // vertex count), so that vertex j of both meshes has the same graph index.
 SurfaceGraph make_surface_graph(const Mesh& mesh, const SurfaceGraph& numbering);
+
+// Both at once (on two threads where there are): the graph of `mesh`, and that of
+// `alike` (with the same vertex count) numbered like it.
+std::pair<SurfaceGraph, SurfaceGraph> make_surface_graphs(const Mesh& mesh, const Mesh& alike);
 
 // A cube of 2^21 cells per side around a mesh's vertices, and the Morton code of a
 // point's cell (points outside the cube, and NaN, take cell 0 on that axis).

@@ -168,9 +168,10 @@ void check_inputs(const Mesh& reference, const Mesh& distorted, const MsdmParams
 MsdmResult compute_msdm(const Mesh& reference, const Mesh& distorted, const MsdmParams& params, Progress& progress) {
   check_inputs(reference, distorted, params);
   const double maxdim = max_dimension(reference);
-  const SurfaceGraph reference_graph = make_surface_graph(reference);
-  // Numbered like the reference, so that graph vertex v is vertex v of both meshes.
-  const SurfaceGraph distorted_graph = make_surface_graph(distorted, reference_graph);
+  // Numbered alike, so that graph vertex v is vertex v of both meshes.
+  const std::pair<SurfaceGraph, SurfaceGraph> graphs = make_surface_graphs(reference, distorted);
+  const SurfaceGraph& reference_graph = graphs.first;
+  const SurfaceGraph& distorted_graph = graphs.second;
   const double h = params.curvature_radius * maxdim;
   WindowMesh reference_windows(reference_graph), distorted_windows(distorted_graph);
   progress.set_stage("curvature", 0.0, 0.1);
