@@ -495,17 +495,21 @@ void expect_same_samples(const WindowSamples& a, const WindowSamples& b, const s
   }
 }
 
+// Mesh pairs for the window walks: a closed mesh, one with a boundary, and one with
+// a vertex of 21 neighbours.
+std::vector<std::pair<Mesh, Mesh>> window_test_pairs() {
+  const Mesh bunny = test::data_mesh("bunny2503.off");
+  const Mesh open = cylinder(1.0, 24, 12);
+  const Mesh disc = fan(21);
+  return {{bunny, smoothed(bunny, 0.3)}, {open, smoothed(open, 0.5)}, {disc, smoothed(disc, 0.5)}};
+}
+
 // Where the processor has AVX-512 the windows are walked in its lanes; they must
 // hold the plain walk's samples, in its order, to the bit (elsewhere both are the
 // plain walk).
 TEST(MsdmWindows, VectorWalkGivesThePlainWalksSamples) {
-  const Mesh bunny = test::data_mesh("bunny2503.off");
-  const Mesh open = cylinder(1.0, 24, 12);
-  const Mesh disc = fan(21);
-  const std::pair<Mesh, Mesh> pairs[] = {
-      {bunny, smoothed(bunny, 0.3)}, {open, smoothed(open, 0.5)}, {disc, smoothed(disc, 0.5)}};
-  for (const auto& [reference, distorted] : pairs) {
-    const SurfaceGraph a = make_surface_graph(reference), b = make_surface_graph(distorted, a);
+  for (const auto& [reference, distorted] : window_test_pairs()) {
+    const auto [a, b] = make_surface_graphs(reference, distorted);
     Progress progress;
     const double extent = max_dimension(reference);
     const std::vector<double> fa = mean_absolute_curvature(a, 0.01 * extent, EdgeRule::MeppOutward, progress);
@@ -529,13 +533,8 @@ TEST(MsdmWindows, VectorWalkGivesThePlainWalksSamples) {
 // MSDM's curvature of both meshes, walked two at a time in the vector lanes where
 // the processor has them, is each mesh's own mean_absolute_curvature to the bit.
 TEST(MsdmWindows, CurvatureOfBothMeshesMatchesEachMeshAlone) {
-  const Mesh bunny = test::data_mesh("bunny2503.off");
-  const Mesh open = cylinder(1.0, 24, 12);
-  const Mesh disc = fan(21);
-  const std::pair<Mesh, Mesh> pairs[] = {
-      {bunny, smoothed(bunny, 0.3)}, {open, smoothed(open, 0.5)}, {disc, smoothed(disc, 0.5)}};
-  for (const auto& [reference, distorted] : pairs) {
-    const SurfaceGraph a = make_surface_graph(reference), b = make_surface_graph(distorted, a);
+  for (const auto& [reference, distorted] : window_test_pairs()) {
+    const auto [a, b] = make_surface_graphs(reference, distorted);
     const WindowMesh wide_a(a), wide_b(b);
     const double extent = max_dimension(reference);
     for (double radius : {0.005, 0.02, 0.3, 3.0}) {
