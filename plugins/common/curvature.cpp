@@ -149,19 +149,6 @@ double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
 
 }  // namespace
 
-void TensorSum::add(double beta, const double* edge, double fraction) {
-  const double e[3] = {fraction * edge[0], fraction * edge[1], fraction * edge[2]};
-  const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-  if (!(length > 0)) return;
-  const double s = beta / length;
-  xx += s * e[0] * e[0];
-  xy += s * e[0] * e[1];
-  xz += s * e[0] * e[2];
-  yy += s * e[1] * e[1];
-  yz += s * e[1] * e[2];
-  zz += s * e[2] * e[2];
-}
-
 std::array<double, 9> TensorSum::tensor(double radius) const {
   const double area = M_PI * radius * radius;
   return {xx / area, xy / area, xz / area, xy / area, yy / area, yz / area, xz / area, yz / area, zz / area};

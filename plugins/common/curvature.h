@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -41,8 +42,19 @@ struct PrincipalCurvature {
 struct TensorSum {
   double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   // One edge (p(to) − p(from)) clipped to `fraction` of its length; nothing for a
-  // clipped edge of no length.
-  void add(double beta, const double* edge, double fraction);
+  // clipped edge of no length. Inline: the walks call it for every edge.
+  void add(double beta, const double* edge, double fraction) {
+    const double e[3] = {fraction * edge[0], fraction * edge[1], fraction * edge[2]};
+    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (!(length > 0)) return;
+    const double s = beta / length;
+    xx += s * e[0] * e[0];
+    xy += s * e[0] * e[1];
+    xz += s * e[0] * e[2];
+    yy += s * e[1] * e[1];
+    yz += s * e[1] * e[2];
+    zz += s * e[2] * e[2];
+  }
   // The tensor of a ball of `radius`: the sum over the area of its disc.
   std::array<double, 9> tensor(double radius) const;
 };
