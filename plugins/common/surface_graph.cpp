@@ -110,6 +110,13 @@ SurfaceGraph build_graph(const Mesh& mesh, std::vector<std::uint32_t> order) {
   return graph;
 }
 
+// A mesh can be numbered like one of `count` vertices only if it has as many.
+void check_numbering(const Mesh& mesh, std::size_t count) {
+  if (count != mesh.number_of_vertices())
+    throw PreconditionError("cannot number a mesh of " + std::to_string(mesh.number_of_vertices()) +
+                            " vertices like one of " + std::to_string(count));
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> morton_vertex_order(const Mesh& mesh) {
@@ -126,16 +133,12 @@ std::vector<std::uint32_t> morton_vertex_order(const Mesh& mesh) {
 SurfaceGraph make_surface_graph(const Mesh& mesh) { return build_graph(mesh, morton_vertex_order(mesh)); }
 
 SurfaceGraph make_surface_graph(const Mesh& mesh, const SurfaceGraph& numbering) {
-  if (numbering.vertex_count() != mesh.number_of_vertices())
-    throw PreconditionError("cannot number a mesh of " + std::to_string(mesh.number_of_vertices()) +
-                            " vertices like one of " + std::to_string(numbering.vertex_count()));
+  check_numbering(mesh, numbering.vertex_count());
   return build_graph(mesh, numbering.mesh_index);
 }
 
 std::pair<SurfaceGraph, SurfaceGraph> make_surface_graphs(const Mesh& mesh, const Mesh& alike) {
-  if (alike.number_of_vertices() != mesh.number_of_vertices())
-    throw PreconditionError("cannot number a mesh of " + std::to_string(alike.number_of_vertices()) +
-                            " vertices like one of " + std::to_string(mesh.number_of_vertices()));
+  check_numbering(alike, mesh.number_of_vertices());
   const std::vector<std::uint32_t> order = morton_vertex_order(mesh);
   std::pair<SurfaceGraph, SurfaceGraph> graphs;
   tbb::parallel_invoke([&] { graphs.first = build_graph(mesh, order); },

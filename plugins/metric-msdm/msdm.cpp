@@ -11,14 +11,12 @@
 #include <string>
 #include <utility>
 
-#include "curvature.h"
 #include "exp_lanes.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
 #include "rank_pairing.h"
-#include "sphere_walk.h"
 #include "surface_graph.h"
 #include "window_walk.h"
 
@@ -39,7 +37,8 @@ struct Scratch {
   std::vector<std::uint32_t> reference_pair, distorted_pair;  // each sample's partner in the other window
 };
 
-void gaussian_weights(const Samples& samples, const double* centre, double sigma, std::vector<double>& w) {
+// The Gaussian weight of each sample around `centre`.
+void weights_around(const Samples& samples, const double* centre, double sigma, std::vector<double>& w) {
   const SamplePoints& p = samples.at;
   w.resize(samples.size());
   const GaussianPoints points{p.x.data(),
@@ -48,7 +47,7 @@ void gaussian_weights(const Samples& samples, const double* centre, double sigma
                               samples.size(),
                               {centre[0], centre[1], centre[2]},
                               1.0 / (2.0 * sigma * sigma)};
-  meshqa::gaussian_weights(points, w.data());
+  gaussian_weights(points, w.data());
 }
 
 // The sums below run over both windows side by side: each in its own order, as it
@@ -132,12 +131,12 @@ struct Fields {
 double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma, Scratch& s) {
   s.walker.collect(f.reference_windows, f.distorted_windows, v, radius, s.reference, s.distorted);
   if (s.reference.size() == 0 || s.distorted.size() == 0) return 0;  // isolated vertex
-  gaussian_weights(s.reference, f.reference.position(v), sigma, s.reference_weight);
-  gaussian_weights(s.distorted, f.distorted.position(v), sigma, s.distorted_weight);
+  weights_around(s.reference, f.reference.position(v), sigma, s.reference_weight);
+  weights_around(s.distorted, f.distorted.position(v), sigma, s.distorted_weight);
   const auto [x, y] = weighted_moments(s.reference, s.reference_weight, s.distorted, s.distorted_weight);
   // MEPP weights both halves of the covariance by the distance to the distorted
   // mesh's vertex.
-  gaussian_weights(s.reference, f.distorted.position(v), sigma, s.reference_weight_across);
+  weights_around(s.reference, f.distorted.position(v), sigma, s.reference_weight_across);
   const double cov =
       covariance(s.reference, s.reference_weight_across, x.mean, s.distorted, s.distorted_weight, y.mean, s);
   // σxσy as √(σx²σy²): the same value, and exactly the covariance for identical windows.

@@ -32,14 +32,16 @@ namespace {
 constexpr std::size_t kLanes = 8;
 
 // The vector walk marks a vertex's reached neighbours all at once, so a neighbour
-// listed twice would be stacked twice.
+// listed twice would be stacked twice. One pass over the slots: last[w] is the
+// vertex whose row last listed w, plus one.
 bool lists_a_neighbour_twice(const SurfaceGraph& graph) {
-  std::vector<std::uint32_t> row;
-  for (std::size_t v = 0; v < graph.vertex_count(); ++v) {
-    row.assign(graph.neighbour.begin() + graph.first[v], graph.neighbour.begin() + graph.first[v + 1]);
-    std::sort(row.begin(), row.end());
-    if (std::adjacent_find(row.begin(), row.end()) != row.end()) return true;
-  }
+  std::vector<std::uint32_t> last(graph.vertex_count(), 0);
+  for (std::uint32_t v = 0; v < graph.vertex_count(); ++v)
+    for (std::uint32_t s = graph.first[v]; s != graph.first[v + 1]; ++s) {
+      std::uint32_t& seen_in = last[graph.neighbour[s]];
+      if (seen_in == v + 1) return true;
+      seen_in = v + 1;
+    }
   return false;
 }
 
