@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "surface_graph.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -149,6 +151,31 @@ std::pair<SurfaceGraph, SurfaceGraph> make_surface_graphs(const Mesh& mesh, cons
 std::vector<double> to_mesh_order(const SurfaceGraph& graph, const std::vector<double>& values) {
   std::vector<double> out(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) out[graph.mesh_index[i]] = values[i];
+  return out;
+}
+
+bool lists_a_neighbour_twice(const SurfaceGraph& graph) {
+  // One pass over the slots: last[w] is the vertex whose row last listed w, plus one.
+  std::vector<std::uint32_t> last(graph.vertex_count(), 0);
+  for (std::uint32_t v = 0; v < graph.vertex_count(); ++v)
+    for (std::uint32_t s = graph.first[v]; s != graph.first[v + 1]; ++s) {
+      std::uint32_t& seen_in = last[graph.neighbour[s]];
+      if (seen_in == v + 1) return true;
+      seen_in = v + 1;
+    }
+  return false;
+}
+
+SlotPositions slot_positions(const SurfaceGraph& graph) {
+  SlotPositions out;
+  const std::size_t slots = graph.neighbour.size();
+  out.x.resize(slots), out.y.resize(slots), out.z.resize(slots);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slots, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t s = r.begin(); s != r.end(); ++s) {
+      const double* q = graph.position(graph.neighbour[s]);
+      out.x[s] = q[0], out.y[s] = q[1], out.z[s] = q[2];
+    }
+  });
   return out;
 }
 

@@ -69,6 +69,19 @@ class MortonGrid {
 // numbering make_surface_graph gives the graph).
 std::vector<std::uint32_t> morton_vertex_order(const Mesh& mesh);
 
+// Whether some vertex lists a neighbour twice (two edges between the same pair of
+// vertices). Vector walks that mark a vertex's reached neighbours all at once would
+// stack such a neighbour twice, so they leave these graphs to plain code.
+bool lists_a_neighbour_twice(const SurfaceGraph& graph);
+
+// Each edge slot's neighbour position, as coordinate arrays: vector walks read a
+// vertex's neighbours from consecutive memory (gathering them from the vertex
+// array made a walk about a third slower). 24 bytes per slot.
+struct SlotPositions {
+  std::vector<double> x, y, z;
+};
+SlotPositions slot_positions(const SurfaceGraph& graph);
+
 // Values given per graph vertex, put back in the mesh's vertex order.
 std::vector<double> to_mesh_order(const SurfaceGraph& graph, const std::vector<double>& values);
 

@@ -5,35 +5,11 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
-#include <new>
-#include <utility>
 #include <vector>
 
+#include "sample_array.h"
+
 namespace meshqa {
-
-// An allocator whose resize() leaves new doubles unwritten: the window walks grow
-// their sample arrays ahead of vector stores and write every sample they keep.
-template <class T>
-struct UninitialisedAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitialisedAllocator<U>;
-  };
-  UninitialisedAllocator() = default;
-  template <class U>
-  explicit UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
-  template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-
-using SampleArray = std::vector<double, UninitialisedAllocator<double>>;
 
 // The samples of one window, as coordinate arrays.
 struct SamplePoints {

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cpu_lanes.h"
 #include "curvature.h"
 #include "meshqa/progress.h"
 
@@ -30,30 +31,6 @@ namespace meshqa {
 namespace {
 
 constexpr std::size_t kLanes = 8;
-
-// The vector walk marks a vertex's reached neighbours all at once, so a neighbour
-// listed twice would be stacked twice. One pass over the slots: last[w] is the
-// vertex whose row last listed w, plus one.
-bool lists_a_neighbour_twice(const SurfaceGraph& graph) {
-  std::vector<std::uint32_t> last(graph.vertex_count(), 0);
-  for (std::uint32_t v = 0; v < graph.vertex_count(); ++v)
-    for (std::uint32_t s = graph.first[v]; s != graph.first[v + 1]; ++s) {
-      std::uint32_t& seen_in = last[graph.neighbour[s]];
-      if (seen_in == v + 1) return true;
-      seen_in = v + 1;
-    }
-  return false;
-}
-
-bool processor_has_lanes() {
-#ifdef MESHQA_X86_KERNELS
-  static const bool lanes =
-      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
-  return lanes;
-#else
-  return false;
-#endif
-}
 
 // One sample per walked edge, as MEPP: the end vertex when it is inside the ball,
 // else the point where the edge leaves the ball, with the curvature interpolated.
@@ -164,9 +141,9 @@ MESHQA_LANES __attribute__((always_inline)) inline LaneEdges measure(const LaneW
   LaneEdges e;
   const std::uint32_t count = std::min<std::uint32_t>(end - chunk, kLanes);
   e.lanes = static_cast<__mmask8>((1u << count) - 1);
-  e.qx = _mm512_maskz_loadu_pd(e.lanes, mesh.slot_x() + chunk);
-  e.qy = _mm512_maskz_loadu_pd(e.lanes, mesh.slot_y() + chunk);
-  e.qz = _mm512_maskz_loadu_pd(e.lanes, mesh.slot_z() + chunk);
+  e.qx = _mm512_maskz_loadu_pd(e.lanes, mesh.slots().x.data() + chunk);
+  e.qy = _mm512_maskz_loadu_pd(e.lanes, mesh.slots().y.data() + chunk);
+  e.qz = _mm512_maskz_loadu_pd(e.lanes, mesh.slots().z.data() + chunk);
   e.ex = _mm512_sub_pd(e.qx, u.px), e.ey = _mm512_sub_pd(e.qy, u.py), e.ez = _mm512_sub_pd(e.qz, u.pz);
   const __m512d e_rel =
       _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(e.ex, u.rx), _mm512_mul_pd(e.ey, u.ry)), _mm512_mul_pd(e.ez, u.rz));
@@ -296,18 +273,11 @@ MESHQA_AVX512_WARNINGS_ON
 WindowMesh::WindowMesh(const SurfaceGraph& graph, Kernel kernel) : graph_(graph) {
   // The lanes index the stamps with signed 32-bit offsets.
   constexpr std::size_t kLaneIndexLimit = std::size_t{1} << 31;
-  if (kernel != Kernel::Widest || !processor_has_lanes() || graph.vertex_count() >= kLaneIndexLimit ||
+  if (kernel != Kernel::Widest || !processor_has_avx512_lanes() || graph.vertex_count() >= kLaneIndexLimit ||
       lists_a_neighbour_twice(graph))
     return;
   vectorised_ = true;
-  const std::size_t slots = graph.neighbour.size();
-  slot_x_.resize(slots), slot_y_.resize(slots), slot_z_.resize(slots);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slots, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t s = r.begin(); s != r.end(); ++s) {
-      const double* q = graph.position(graph.neighbour[s]);
-      slot_x_[s] = q[0], slot_y_[s] = q[1], slot_z_[s] = q[2];
-    }
-  });
+  slots_ = slot_positions(graph);
 }
 
 void WindowMesh::set_field(const std::vector<double>& field) {

@@ -26,9 +26,8 @@ struct WindowSamples {
 };
 
 // One mesh's side of the windows: its graph, its curvature field and, for the
-// vector walk, a copy of each neighbour's position and curvature per edge slot, so
-// that a vertex's neighbours are read from consecutive memory (gathering them from
-// the vertex arrays made the walk about a third slower).
+// vector walk, a copy of each neighbour's position and curvature per edge slot (see
+// SlotPositions).
 class WindowMesh {
  public:
   // Which code walks: AVX-512 lanes where the processor has them (and no vertex
@@ -44,16 +43,15 @@ class WindowMesh {
   const SurfaceGraph& graph() const { return graph_; }
   const std::vector<double>& field() const { return *field_; }
   bool vectorised() const { return vectorised_; }
-  const double* slot_x() const { return slot_x_.data(); }
-  const double* slot_y() const { return slot_y_.data(); }
-  const double* slot_z() const { return slot_z_.data(); }
+  const SlotPositions& slots() const { return slots_; }
   const double* slot_value() const { return slot_value_.data(); }
 
  private:
   const SurfaceGraph& graph_;
   const std::vector<double>* field_ = nullptr;
   bool vectorised_ = false;
-  std::vector<double> slot_x_, slot_y_, slot_z_, slot_value_;  // empty for plain code
+  SlotPositions slots_;             // empty for plain code
+  std::vector<double> slot_value_;  // the same
 };
 
 // MSDM's curvature field of both meshes (numbered alike): mean_absolute_curvature
