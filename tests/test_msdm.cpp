@@ -17,6 +17,7 @@
 #include "meshqa/progress.h"
 #include "msdm.h"
 #include "msdm2.h"
+#include "nested_windows.h"
 #include "rank_pairing.h"
 #include "smoothing.h"
 #include "sphere_walk.h"
@@ -566,6 +567,91 @@ TEST(MsdmWindows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
   WindowSamples a, b;
   walker.collect(mesh, mesh, 0, 2.0, a, b);
   EXPECT_EQ(a.size(), 2u);  // the centre's two edges; the neighbour's point back inwards
+}
+
+// MSDM2's window inputs for a mesh pair numbered alike: the matched point of a
+// vertex is the other mesh's vertex, and the fields are both meshes' curvature at
+// each radius / 5 (as MSDM2 pairs them).
+WindowFields msdm2_test_fields(const SurfaceGraph& walked, const SurfaceGraph& other,
+                               const std::vector<double>& radii) {
+  WindowFields fields(walked.vertex_count(), static_cast<int>(radii.size()));
+  Progress progress;
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const auto scale = static_cast<int>(k);
+    const std::vector<double> own = mean_absolute_curvature(walked, radii[k] / 5, EdgeRule::MeppOutward, progress);
+    const std::vector<double> matched = mean_absolute_curvature(other, radii[k] / 5, EdgeRule::MeppOutward, progress);
+    for (std::uint32_t v = 0; v < walked.vertex_count(); ++v) {
+      double* row = fields.row(v);
+      for (int c = 0; c < 3; ++c) row[c] = other.position(v)[c];
+      WindowFields::own(row, scale) = own[v], WindowFields::matched(row, scale) = matched[v];
+    }
+  }
+  return fields;
+}
+
+void expect_same_windows(const std::vector<Msdm2Window>& a, const std::vector<Msdm2Window>& b,
+                         const std::string& where) {
+  ASSERT_EQ(a.size(), b.size()) << where;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].size(), b[k].size()) << where << ", window " << k;
+    ASSERT_GT(a[k].size(), 0u) << where << ", window " << k;
+    for (std::size_t i = 0; i < a[k].size(); ++i) {
+      const std::string at = where + ", window " + std::to_string(k) + ", sample " + std::to_string(i);
+      ASSERT_EQ(a[k].own[i], b[k].own[i]) << at;
+      ASSERT_EQ(a[k].own_d2[i], b[k].own_d2[i]) << at;
+      ASSERT_EQ(a[k].matched[i], b[k].matched[i]) << at;
+      ASSERT_EQ(a[k].matched_d2[i], b[k].matched_d2[i]) << at;
+    }
+  }
+}
+
+// Where the processor has AVX-512, MSDM2's windows are walked in its lanes, two
+// centres taking turns; they must hold the plain nested walk's samples, in its
+// order, to the bit.
+TEST(Msdm2Windows, VectorWalkGivesThePlainWalksSamples) {
+  const std::vector<std::vector<double>> radius_sets = {
+      {0.01, 0.015, 0.02}, {0.05}, {0.02, 0.1, 0.4, 3.0}, {0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07}};
+  for (const auto& [reference, distorted] : window_test_pairs()) {
+    const auto [walked, other] = make_surface_graphs(distorted, reference);
+    const double extent = max_dimension(distorted);
+    for (const std::vector<double>& set : radius_sets) {
+      std::vector<double> radii;
+      for (double r : set) radii.push_back(r * extent);
+      const WindowFields fields = msdm2_test_fields(walked, other, radii);
+      const WindowSource wide(walked, fields, radii), plain(walked, fields, radii, WindowSource::Kernel::Scalar);
+      EXPECT_FALSE(plain.vectorised());
+      NestedWindowWalker wide_walker, plain_walker;
+      std::vector<Msdm2Window> first, second, alone, expected;
+      const auto n = static_cast<std::uint32_t>(walked.vertex_count());
+      for (std::uint32_t v = 0; v + 1 < n; v += 2) {
+        const std::string where = std::to_string(set.size()) + " radii from " + std::to_string(set[0]) + ", vertex ";
+        wide_walker.collect(wide, v, v + 1, first, second);
+        plain_walker.collect(plain, v, expected);
+        expect_same_windows(first, expected, where + std::to_string(v));
+        plain_walker.collect(plain, v + 1, expected);
+        expect_same_windows(second, expected, where + std::to_string(v + 1));
+        wide_walker.collect(wide, v + 1, alone);
+        expect_same_windows(alone, expected, where + std::to_string(v + 1) + " alone");
+      }
+    }
+  }
+}
+
+TEST(Msdm2Windows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
+  SurfaceGraph graph;
+  graph.xyz = {0, 0, 0, 1, 0, 0};
+  graph.first = {0, 2, 4};
+  graph.neighbour = {1, 1, 0, 0};
+  graph.dihedral = {0, 0, 0, 0};
+  graph.mesh_index = graph.graph_index = {0, 1};
+  WindowFields fields(2, 1);
+  const WindowSource source(graph, fields, {2.0});
+  EXPECT_FALSE(source.vectorised());
+  NestedWindowWalker walker;
+  std::vector<Msdm2Window> windows;
+  walker.collect(source, 0, windows);
+  ASSERT_EQ(windows.size(), 1u);
+  EXPECT_EQ(windows[0].size(), 2u);  // the centre and its neighbour, reached once
 }
 
 TEST(Msdm, RefusesBadParameters) {

@@ -24,8 +24,8 @@
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
+#include "nested_windows.h"
 #include "plain_points.h"
-#include "sphere_walk.h"
 #include "surface_graph.h"
 
 namespace meshqa {
@@ -294,113 +294,48 @@ double read_at_match(const Matching& m, std::size_t i, const std::vector<double>
   return w[0] * target_field[c[0]] + w[1] * target_field[c[1]] + w[2] * target_field[c[2]];
 }
 
-double squared_distance3(const double* a, const double* b) {
-  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-}
-
-// One sample of a window: the walked mesh's curvature and its squared distance to
-// the centre, and the same for the matched curvature at the matched point.
-struct Sample {
-  double own, own_d2, matched, matched_d2;
-};
-
-using Window = std::vector<Sample>;
-
-// What the windows read of each walked vertex, side by side in one row (the walks
-// go from vertex to vertex): its matched point, then at every scale its own
-// curvature and the other mesh's curvature at the matched point.
-class WindowFields {
- public:
-  // own[k] and target[k]: the walked and the other mesh's curvature at scale k.
-  WindowFields(const Matching& matching, const std::vector<std::vector<double>>& own,
-               const std::vector<std::vector<double>>& target)
-      : stride_(3 + 2 * own.size()), data_(stride_ * matching.corner.size()) {
-    for (std::size_t v = 0; v < matching.corner.size(); ++v) {
-      double* row = &data_[stride_ * v];
-      for (int c = 0; c < 3; ++c) row[c] = matching.xyz[3 * v + static_cast<std::size_t>(c)];
-      for (std::size_t k = 0; k < own.size(); ++k)
-        row[3 + 2 * k] = own[k][v], row[4 + 2 * k] = read_at_match(matching, v, target[k]);
+// What the windows read of each walked vertex: its matched point, and at every scale
+// its own curvature and the other mesh's curvature at the matched point.
+WindowFields window_fields(const Matching& matching, const std::vector<std::vector<double>>& own,
+                           const std::vector<std::vector<double>>& target) {
+  WindowFields fields(matching.corner.size(), static_cast<int>(own.size()));
+  for (std::uint32_t v = 0; v < matching.corner.size(); ++v) {
+    double* row = fields.row(v);
+    for (std::size_t c = 0; c < 3; ++c) row[c] = matching.xyz[3 * v + c];
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      WindowFields::own(row, static_cast<int>(k)) = own[k][v];
+      WindowFields::matched(row, static_cast<int>(k)) = read_at_match(matching, v, target[k]);
     }
   }
-  const double* row(std::uint32_t v) const { return &data_[stride_ * v]; }
-  static const double* match(const double* row) { return row; }
-  static double own(const double* row, int scale) { return row[3 + 2 * scale]; }
-  static double matched(const double* row, int scale) { return row[4 + 2 * scale]; }
-
- private:
-  std::size_t stride_;
-  std::vector<double> data_;
-};
+  return fields;
+}
 
 struct Scratch {
-  NestedWalkBuffers walk;
-  std::vector<Window> windows;  // one per scale
+  NestedWindowWalker walker;
+  std::vector<Msdm2Window> windows, second;  // one per scale, of each centre
   std::vector<double> w1, w2;
 };
-
-struct WindowInputs {
-  const SurfaceGraph& graph;
-  const WindowFields& fields;
-  const std::vector<double>& radii;  // window radius of each scale, ascending
-};
-
-// Samples of the ball around v at every scale: the centre, every vertex reached, and
-// every edge point where the walk leaves the ball (both fields and both points
-// interpolated linearly along the edge there).
-void collect_windows(const WindowInputs& in, std::uint32_t v, Scratch& s) {
-  const int count = static_cast<int>(in.radii.size());
-  s.windows.resize(in.radii.size());
-  for (Window& w : s.windows) w.clear();
-  const double* centre = in.graph.position(v);
-  const double* centre_match = WindowFields::match(in.fields.row(v));
-  auto on_vertex = [&](std::uint32_t u, int level) {
-    const double* row = in.fields.row(u);
-    const double d1 = squared_distance3(in.graph.position(u), centre);
-    const double d2 = squared_distance3(WindowFields::match(row), centre_match);
-    for (int k = level; k < count; ++k)
-      s.windows[k].push_back({WindowFields::own(row, k), d1, WindowFields::matched(row, k), d2});
-  };
-  auto on_edge = [&](const NestedEdge& e) {
-    if (e.from_ball == e.to_ball) return;
-    const double* p = in.graph.position(e.from);
-    const double* from = in.fields.row(e.from);
-    const double* to = in.fields.row(e.to);
-    const double* q = WindowFields::match(from);
-    const double* q_to = WindowFields::match(to);
-    for (int k = e.from_ball; k < e.to_ball; ++k) {
-      const double t = exit_fraction(e, in.radii[k] * in.radii[k]);
-      const double point[3] = {p[0] + t * e.edge[0], p[1] + t * e.edge[1], p[2] + t * e.edge[2]};
-      const double match[3] = {q[0] + t * (q_to[0] - q[0]), q[1] + t * (q_to[1] - q[1]), q[2] + t * (q_to[2] - q[2])};
-      s.windows[k].push_back({(1 - t) * WindowFields::own(from, k) + t * WindowFields::own(to, k),
-                              squared_distance3(point, centre),
-                              (1 - t) * WindowFields::matched(from, k) + t * WindowFields::matched(to, k),
-                              squared_distance3(match, centre_match)});
-    }
-  };
-  walk_nested_balls(in.graph, v, in.radii.data(), count, EdgeRule::MeppOutward, s.walk, on_vertex, on_edge);
-}
 
 // Local score of one window: (L + C + 0.5 S) / 2.5 with MEPP2's "+1" stabilisers.
 // As in MEPP2, the covariance is weighted by the matched side's weights and divided
 // by the walked side's weight sum.
-double window_score(const Window& win, double sigma, Scratch& s) {
+double window_score(const Msdm2Window& win, double sigma, Scratch& s) {
   const double k = 1.0 / (2.0 * sigma * sigma);
   const std::size_t n = win.size();
   s.w1.resize(n);
   s.w2.resize(n);
-  for (std::size_t i = 0; i < n; ++i) s.w1[i] = -win[i].own_d2 * k, s.w2[i] = -win[i].matched_d2 * k;
+  for (std::size_t i = 0; i < n; ++i) s.w1[i] = -win.own_d2[i] * k, s.w2[i] = -win.matched_d2[i] * k;
   exp_lanes(s.w1.data(), s.w1.data(), n);
   exp_lanes(s.w2.data(), s.w2.data(), n);
   double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    sw1 += s.w1[i], m1 += s.w1[i] * win[i].own;
-    sw2 += s.w2[i], m2 += s.w2[i] * win[i].matched;
+    sw1 += s.w1[i], m1 += s.w1[i] * win.own[i];
+    sw2 += s.w2[i], m2 += s.w2[i] * win.matched[i];
   }
   m1 /= sw1, m2 /= sw2;
   double v1 = 0, v2 = 0, cov = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double d1 = win[i].own - m1, d2 = win[i].matched - m2;
+    const double d1 = win.own[i] - m1, d2 = win.matched[i] - m2;
     v1 += s.w1[i] * d1 * d1;
     v2 += s.w2[i] * d2 * d2;
     cov += s.w2[i] * d1 * d2;
@@ -415,20 +350,32 @@ double window_score(const Window& win, double sigma, Scratch& s) {
   return (luminance + contrast + kStructureWeight * structure) / (2 + kStructureWeight);
 }
 
-// Local MSDM2 of every walked vertex: the mean of the scales' scores.
-std::vector<double> local_scores(const WindowInputs& in, Progress& progress) {
-  const std::size_t n = in.graph.vertex_count();
-  const double scales = static_cast<double>(in.radii.size());
+// Local MSDM2 of a vertex: the mean of its scales' scores.
+double local_score(const std::vector<Msdm2Window>& windows, const std::vector<double>& radii, Scratch& s) {
+  double sum = 0;
+  for (std::size_t k = 0; k < windows.size(); ++k) sum += window_score(windows[k], radii[k] / 2, s);
+  return sum / static_cast<double>(radii.size());
+}
+
+// Local MSDM2 of every walked vertex, two centres at a time (their walks take turns
+// in the vector code).
+std::vector<double> local_scores(const WindowSource& source, Progress& progress) {
+  const std::size_t n = source.graph().vertex_count();
   std::vector<double> local(n, 0.0);
   tbb::enumerable_thread_specific<Scratch> scratch;
   WorkCounter counter(progress, n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const tbb::blocked_range<std::size_t>& r) {
     Scratch& s = scratch.local();
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      collect_windows(in, static_cast<std::uint32_t>(v), s);
-      double sum = 0;
-      for (std::size_t k = 0; k < s.windows.size(); ++k) sum += window_score(s.windows[k], in.radii[k] / 2, s);
-      local[v] = sum / scales;
+    std::size_t v = r.begin();
+    for (; v + 1 < r.end(); v += 2) {
+      const auto centre = static_cast<std::uint32_t>(v);
+      s.walker.collect(source, centre, centre + 1, s.windows, s.second);
+      local[v] = local_score(s.windows, source.radii(), s);
+      local[v + 1] = local_score(s.second, source.radii(), s);
+    }
+    if (v < r.end()) {
+      s.walker.collect(source, static_cast<std::uint32_t>(v), s.windows);
+      local[v] = local_score(s.windows, source.radii(), s);
     }
     counter.add(r.size());
   });
@@ -485,11 +432,11 @@ DirectionResult one_direction(const Mesh& walked, const SurfaceGraph& walked_gra
   std::vector<double> window_radii;
   window_radii.reserve(factors.size());
   for (double factor : factors) window_radii.push_back(factor * kWindowPerCurvatureRadius * maxdim);
-  const WindowFields fields(matching, prepared.curvatures.walked, prepared.curvatures.target);
+  const WindowFields fields = window_fields(matching, prepared.curvatures.walked, prepared.curvatures.target);
   prepared.curvatures = {};
   progress.set_stage("local statistics", span.at(0.2), span.at(1));
   DirectionResult out;
-  out.local = local_scores({walked_graph, fields, window_radii}, progress);
+  out.local = local_scores(WindowSource(walked_graph, fields, std::move(window_radii)), progress);
   // An isolated vertex (no edge) is no part of the surface: its window holds only
   // itself and it would score the curvature it lacks, so that a mesh compared with
   // itself scored above 0. It scores 0 and is left out of the pooling.
