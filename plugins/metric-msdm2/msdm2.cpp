@@ -312,48 +312,102 @@ WindowFields window_fields(const Matching& matching, const std::vector<std::vect
 
 struct Scratch {
   NestedWindowWalker walker;
-  std::vector<Msdm2Window> windows, second;  // one per scale, of each centre
-  std::vector<double> w1, w2;
+  std::vector<Msdm2Window> windows, second;          // one per scale, of each centre
+  std::vector<double> w1, w2, second_w1, second_w2;  // Gaussian weights of both sides, of each centre
 };
 
-// Local score of one window: (L + C + 0.5 S) / 2.5 with MEPP2's "+1" stabilisers.
-// As in MEPP2, the covariance is weighted by the matched side's weights and divided
-// by the walked side's weight sum.
-double window_score(const Msdm2Window& win, double sigma, Scratch& s) {
+// The Gaussian weights of a window's samples on both sides, e^(−d²/2σ²).
+void gaussian_weights(const Msdm2Window& win, double sigma, std::vector<double>& w1, std::vector<double>& w2) {
   const double k = 1.0 / (2.0 * sigma * sigma);
   const std::size_t n = win.size();
-  s.w1.resize(n);
-  s.w2.resize(n);
-  for (std::size_t i = 0; i < n; ++i) s.w1[i] = -win.own_d2[i] * k, s.w2[i] = -win.matched_d2[i] * k;
-  exp_lanes(s.w1.data(), s.w1.data(), n);
-  exp_lanes(s.w2.data(), s.w2.data(), n);
-  double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sw1 += s.w1[i], m1 += s.w1[i] * win.own[i];
-    sw2 += s.w2[i], m2 += s.w2[i] * win.matched[i];
-  }
-  m1 /= sw1, m2 /= sw2;
-  double v1 = 0, v2 = 0, cov = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d1 = win.own[i] - m1, d2 = win.matched[i] - m2;
-    v1 += s.w1[i] * d1 * d1;
-    v2 += s.w2[i] * d2 * d2;
-    cov += s.w2[i] * d1 * d2;
-  }
-  v1 /= sw1, v2 /= sw2, cov /= sw1;
-  const double sd1 = std::sqrt(v1), sd2 = std::sqrt(v2);
-  // σ1σ2 as √(σ1²σ2²): the same value, and exactly the covariance for identical windows.
-  const double sd12 = std::sqrt(v1 * v2);
-  const double luminance = std::abs(m1 - m2) / (std::max(m1, m2) + 1);
-  const double contrast = std::abs(sd1 - sd2) / (std::max(sd1, sd2) + 1);
-  const double structure = std::abs(sd12 - cov) / (sd12 + 1);
-  return (luminance + contrast + kStructureWeight * structure) / (2 + kStructureWeight);
+  w1.resize(n);
+  w2.resize(n);
+  for (std::size_t i = 0; i < n; ++i) w1[i] = -win.own_d2[i] * k, w2[i] = -win.matched_d2[i] * k;
+  exp_lanes(w1.data(), w1.data(), n);
+  exp_lanes(w2.data(), w2.data(), n);
 }
 
-// Local MSDM2 of a vertex: the mean of its scales' scores.
+// The weighted statistics of one window, summed sample by sample in window order.
+// As in MEPP2, the covariance is weighted by the matched side's weights and divided
+// by the walked side's weight sum.
+class WindowStatistics {
+ public:
+  WindowStatistics(const Msdm2Window& win, const std::vector<double>& w1, const std::vector<double>& w2)
+      : own_(win.own.data()), matched_(win.matched.data()), w1_(w1.data()), w2_(w2.data()), size_(win.size()) {}
+  std::size_t size() const { return size_; }
+
+  // First pass: weight sums and weighted means.
+  void add_moments(std::size_t i) {
+    sw1_ += w1_[i], m1_ += w1_[i] * own_[i];
+    sw2_ += w2_[i], m2_ += w2_[i] * matched_[i];
+  }
+  void finish_moments() { m1_ /= sw1_, m2_ /= sw2_; }
+
+  // Second pass: variances and covariance.
+  void add_spreads(std::size_t i) {
+    const double d1 = own_[i] - m1_, d2 = matched_[i] - m2_;
+    v1_ += w1_[i] * d1 * d1;
+    v2_ += w2_[i] * d2 * d2;
+    cov_ += w2_[i] * d1 * d2;
+  }
+
+  // (L + C + 0.5 S) / 2.5 with MEPP2's "+1" stabilisers.
+  double score() const {
+    const double v1 = v1_ / sw1_, v2 = v2_ / sw2_, cov = cov_ / sw1_;
+    const double sd1 = std::sqrt(v1), sd2 = std::sqrt(v2);
+    // σ1σ2 as √(σ1²σ2²): the same value, and exactly the covariance for identical windows.
+    const double sd12 = std::sqrt(v1 * v2);
+    const double luminance = std::abs(m1_ - m2_) / (std::max(m1_, m2_) + 1);
+    const double contrast = std::abs(sd1 - sd2) / (std::max(sd1, sd2) + 1);
+    const double structure = std::abs(sd12 - cov) / (sd12 + 1);
+    return (luminance + contrast + kStructureWeight * structure) / (2 + kStructureWeight);
+  }
+
+ private:
+  const double *own_, *matched_, *w1_, *w2_;
+  std::size_t size_;
+  double sw1_ = 0, sw2_ = 0, m1_ = 0, m2_ = 0, v1_ = 0, v2_ = 0, cov_ = 0;
+};
+
+// One pass over two windows' samples in the same loop, each in its own order: the
+// sums are chains of additions, and two windows keep two chains in flight.
+template <class Add>
+void side_by_side(WindowStatistics& a, WindowStatistics& b, Add add) {
+  const std::size_t both = std::min(a.size(), b.size());
+  for (std::size_t i = 0; i < both; ++i) add(a, i), add(b, i);
+  for (std::size_t i = both; i < a.size(); ++i) add(a, i);
+  for (std::size_t i = both; i < b.size(); ++i) add(b, i);
+}
+
+// Local MSDM2 of two vertices: the mean of each one's scales' scores.
+std::pair<double, double> local_scores_of_two(const std::vector<Msdm2Window>& first,
+                                              const std::vector<Msdm2Window>& second, const std::vector<double>& radii,
+                                              Scratch& s) {
+  double sum_first = 0, sum_second = 0;
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    gaussian_weights(first[k], radii[k] / 2, s.w1, s.w2);
+    gaussian_weights(second[k], radii[k] / 2, s.second_w1, s.second_w2);
+    WindowStatistics a(first[k], s.w1, s.w2), b(second[k], s.second_w1, s.second_w2);
+    side_by_side(a, b, [](WindowStatistics& w, std::size_t i) { w.add_moments(i); });
+    a.finish_moments(), b.finish_moments();
+    side_by_side(a, b, [](WindowStatistics& w, std::size_t i) { w.add_spreads(i); });
+    sum_first += a.score(), sum_second += b.score();
+  }
+  const auto scales = static_cast<double>(radii.size());
+  return {sum_first / scales, sum_second / scales};
+}
+
+// Local MSDM2 of one vertex.
 double local_score(const std::vector<Msdm2Window>& windows, const std::vector<double>& radii, Scratch& s) {
   double sum = 0;
-  for (std::size_t k = 0; k < windows.size(); ++k) sum += window_score(windows[k], radii[k] / 2, s);
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    gaussian_weights(windows[k], radii[k] / 2, s.w1, s.w2);
+    WindowStatistics w(windows[k], s.w1, s.w2);
+    for (std::size_t i = 0; i < w.size(); ++i) w.add_moments(i);
+    w.finish_moments();
+    for (std::size_t i = 0; i < w.size(); ++i) w.add_spreads(i);
+    sum += w.score();
+  }
   return sum / static_cast<double>(radii.size());
 }
 
@@ -370,8 +424,7 @@ std::vector<double> local_scores(const WindowSource& source, Progress& progress)
     for (; v + 1 < r.end(); v += 2) {
       const auto centre = static_cast<std::uint32_t>(v);
       s.walker.collect(source, centre, centre + 1, s.windows, s.second);
-      local[v] = local_score(s.windows, source.radii(), s);
-      local[v + 1] = local_score(s.second, source.radii(), s);
+      std::tie(local[v], local[v + 1]) = local_scores_of_two(s.windows, s.second, source.radii(), s);
     }
     if (v < r.end()) {
       s.walker.collect(source, static_cast<std::uint32_t>(v), s.windows);
