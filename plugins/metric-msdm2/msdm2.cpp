@@ -24,6 +24,7 @@
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
+#include "nearest_first.h"
 #include "nested_windows.h"
 #include "plain_points.h"
 #include "surface_graph.h"
@@ -106,9 +107,10 @@ std::vector<Face> faces_in_space_order(const Mesh& mesh) {
   return out;
 }
 
-// The search starts from the nearest first corner of a face (a kd-tree), as in MEPP2.
-// With MEPP2's ties the faces go in MEPP2's order, since the tree's shape decides
-// which tied face comes back; the geometric rule does not depend on it.
+// With MEPP2's ties the faces go in MEPP2's order and the search starts, as in MEPP2,
+// from the nearest first corner of a face (a k-d tree): the tree's shape and the
+// search's start decide which tied face comes back. The geometric rule does not
+// depend on either, and its searches start from the previous answer instead.
 void build_tree(Tree& tree, const Mesh& mesh, Msdm2Ties ties) {
   if (ties == Msdm2Ties::Mepp2) {
     tree.insert(faces(mesh).first, faces(mesh).second, mesh, PlainPointMap{&mesh});
@@ -116,9 +118,9 @@ void build_tree(Tree& tree, const Mesh& mesh, Msdm2Ties ties) {
     const std::vector<Face> sorted = faces_in_space_order(mesh);
     tree.insert(sorted.begin(), sorted.end(), mesh, PlainPointMap{&mesh});
   }
-  // Both built now: otherwise lazily by the first query, behind a lock.
+  // Built now: otherwise lazily by the first query, behind a lock.
   tree.build();
-  tree.accelerate_distance_queries();
+  if (ties == Msdm2Ties::Mepp2) tree.accelerate_distance_queries();
 }
 
 // Barycentric coordinates of q (on the plane of abc) in the triangle abc.
@@ -259,12 +261,21 @@ Matching match_onto(const Mesh& walked, const SurfaceGraph& walked_graph, const 
   m.corner.resize(n);
   m.weight.resize(n);
   WorkCounter counter(progress, n);
-  // In graph order, so that consecutive queries visit the same parts of the tree.
+  const bool chained = ties == Msdm2Ties::Geometric;
+  // In graph order, so that consecutive queries visit the same parts of the tree;
+  // with the geometric rule each starts from the previous answer (nearest_first.h).
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    Tree::Point_and_primitive_id previous;
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const Point& p = walked.point(handles[walked_graph.mesh_index[i]]);
       const MatchPoint query = plain_point(p);
-      const auto [q, found] = tree.closest_point_and_primitive(query);
+      if (!chained)
+        previous = tree.closest_point_and_primitive(query);
+      else if (i == r.begin())
+        previous = closest_point_nearest_first(tree, query);
+      else
+        previous = closest_point_nearest_first(tree, query, previous);
+      const auto& [q, found] = previous;
       const Face face = picker.pick(query, q, found, walked_graph.mesh_index[i]);
       const Halfedge h = target.halfedge(face);
       const Vertex c[3] = {target.target(h), target.target(target.next(h)), target.target(target.next(target.next(h)))};
