@@ -309,11 +309,15 @@ TEST(Msdm2, MatchesMepp2OnArmadilloSmoothedAt03) {
   EXPECT_NEAR(msdm2(reference, smooth), kMepp2ArmadilloF03, 1e-4);
 }
 
+// Exactly 0: every vertex matches itself (the closest-point search returns the
+// corner itself, not a rounded copy of it).
 TEST(Msdm2, IdenticalMeshesGiveZero) {
-  const Mesh cow = test::data_mesh("cow.off");
-  for (Msdm2Direction d :
-       {Msdm2Direction::DistortedToReference, Msdm2Direction::ReferenceToDistorted, Msdm2Direction::Symmetric})
-    EXPECT_EQ(msdm2(cow, cow, d), 0.0);
+  for (const char* name : {"cow.off", "bunny2503.off", "armadillo.off"}) {
+    const Mesh mesh = test::data_mesh(name);
+    for (Msdm2Direction d :
+         {Msdm2Direction::DistortedToReference, Msdm2Direction::ReferenceToDistorted, Msdm2Direction::Symmetric})
+      EXPECT_EQ(msdm2(mesh, mesh, d), 0.0) << name;
+  }
 }
 
 TEST(Msdm2, GrowsWithSmoothingStrength) {

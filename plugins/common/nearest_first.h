@@ -25,21 +25,30 @@ double closest_on_triangle(const P& p, const P& a, const P& b, const P& t, doubl
   const double ac[3] = {t.x() - a.x(), t.y() - a.y(), t.z() - a.z()};
   const double ap[3] = {p.x() - a.x(), p.y() - a.y(), p.z() - a.z()};
   auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
-  auto at = [&](double v, double w) {
-    for (int k = 0; k < 3; ++k) c[k] = a[k] + v * ab[k] + w * ac[k];
+  auto distance = [&] {
     const double dx = p.x() - c[0], dy = p.y() - c[1], dz = p.z() - c[2];
     return dx * dx + dy * dy + dz * dz;
   };
+  auto at = [&](double v, double w) {
+    for (int k = 0; k < 3; ++k) c[k] = a[k] + v * ab[k] + w * ac[k];
+    return distance();
+  };
+  // A corner itself, not a + (b − a), which rounding can move off it: a point that
+  // is a vertex of the other mesh is then 0 away.
+  auto corner = [&](const P& x) {
+    c[0] = x.x(), c[1] = x.y(), c[2] = x.z();
+    return distance();
+  };
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return at(0, 0);
+  if (d1 <= 0 && d2 <= 0) return corner(a);
   const double bp[3] = {p.x() - b.x(), p.y() - b.y(), p.z() - b.z()};
   const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return at(1, 0);
+  if (d3 >= 0 && d4 <= d3) return corner(b);
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0) return at(d1 / (d1 - d3), 0);
   const double tp[3] = {p.x() - t.x(), p.y() - t.y(), p.z() - t.z()};
   const double d5 = dot(ab, tp), d6 = dot(ac, tp);
-  if (d6 >= 0 && d5 <= d6) return at(0, 1);
+  if (d6 >= 0 && d5 <= d6) return corner(t);
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return at(0, d2 / (d2 - d6));
   const double va = d3 * d6 - d5 * d4;
