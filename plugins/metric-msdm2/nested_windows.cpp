@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The vector code works in two passes. The walk, a chain in which the next vertex
-// is the last one stacked, expands a vertex with no data-dependent branch: its
-// neighbours are measured in eight lanes, and each window's entries (a reached
-// vertex, or an edge that leaves the window: two vertex indices), the newly stacked
-// vertices and their stamps are written by compress and scatter; two centres' walks
-// take turns to keep two chains in flight. Then each window's samples are computed
-// from its entries, eight at a time with gathers, out of the chain. Every lane
-// computes what the plain walk computes, in the same order (no FMA contraction,
-// see CMakeLists.txt), so the samples are the same to the bit.
+// is the last one stacked, expands a vertex with no data-dependent branch: it
+// writes the vertex's samples into its windows in place, measures its neighbours in
+// eight lanes, and packs (compress) the edges that leave each window, with the
+// places of their samples in the gap after the vertex's, and the newly stacked
+// vertices; the stamps are scattered. Two centres' walks take turns to keep two
+// chains in flight. Then the edges' samples are computed eight at a time from
+// gathered rows, out of the chain, and scattered into the gaps. Every lane computes
+// what the plain walk computes, in the same order (no FMA contraction, see
+// CMakeLists.txt), so the samples are the same to the bit.
 #include "nested_windows.h"
 
 #include <algorithm>
