@@ -312,7 +312,7 @@ WindowFields window_fields(const Matching& matching, const std::vector<std::vect
   WindowFields fields(matching.corner.size(), static_cast<int>(own.size()));
   for (std::uint32_t v = 0; v < matching.corner.size(); ++v) {
     double* row = fields.row(v);
-    for (std::size_t c = 0; c < 3; ++c) row[c] = matching.xyz[3 * v + c];
+    for (std::size_t c = 0; c < 3; ++c) row[c] = matching.xyz[3 * std::size_t{v} + c];
     for (std::size_t k = 0; k < own.size(); ++k) {
       WindowFields::own(row, static_cast<int>(k)) = own[k][v];
       WindowFields::matched(row, static_cast<int>(k)) = read_at_match(matching, v, target[k]);

@@ -335,6 +335,8 @@ MESHQA_LANES void edge_samples(const LaneWalk& w, int k) {
   const std::uint32_t *from = ball.from, *to = ball.to, *at = ball.at;
   const double* xyz = graph.xyz.data();
   const double* rows = fields.data();
+  const double* own_column = rows + WindowFields::own_column(k);
+  const double* matched_column = rows + WindowFields::matched_column(k);
   const __m512d ox = _mm512_set1_pd(w.o[0]), oy = _mm512_set1_pd(w.o[1]), oz = _mm512_set1_pd(w.o[2]);
   const __m512d mx = _mm512_set1_pd(w.centre_match[0]), my = _mm512_set1_pd(w.centre_match[1]),
                 mz = _mm512_set1_pd(w.centre_match[2]);
@@ -366,9 +368,9 @@ MESHQA_LANES void edge_samples(const LaneWalk& w, int k) {
     const Along along{part, _mm256_mullo_epi32(f, stride), _mm256_mullo_epi32(t, stride)};
     const __m512d sx = _mm512_add_pd(px, _mm512_mul_pd(part, ex)), sy = _mm512_add_pd(py, _mm512_mul_pd(part, ey)),
                   sz = _mm512_add_pd(pz, _mm512_mul_pd(part, ez));
-    _mm512_mask_i32scatter_pd(ball.own, lanes, place, along.value(rows + 3 + 2 * k), 8);
+    _mm512_mask_i32scatter_pd(ball.own, lanes, place, along.value(own_column), 8);
     _mm512_mask_i32scatter_pd(ball.own_d2, lanes, place, squared_distance(sx, sy, sz, ox, oy, oz), 8);
-    _mm512_mask_i32scatter_pd(ball.matched, lanes, place, along.value(rows + 4 + 2 * k), 8);
+    _mm512_mask_i32scatter_pd(ball.matched, lanes, place, along.value(matched_column), 8);
     _mm512_mask_i32scatter_pd(
         ball.matched_d2, lanes, place,
         squared_distance(along.point(rows), along.point(rows + 1), along.point(rows + 2), mx, my, mz), 8);

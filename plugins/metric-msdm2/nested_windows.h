@@ -27,11 +27,14 @@ class WindowFields {
   const double* data() const { return data_.data(); }
   double* row(std::uint32_t v) { return &data_[stride_ * v]; }
   const double* row(std::uint32_t v) const { return &data_[stride_ * v]; }
+  // Where in a row each value sits.
+  static std::size_t own_column(int scale) { return 3 + 2 * static_cast<std::size_t>(scale); }
+  static std::size_t matched_column(int scale) { return own_column(scale) + 1; }
   static const double* match(const double* row) { return row; }
-  static double own(const double* row, int scale) { return row[3 + 2 * scale]; }
-  static double matched(const double* row, int scale) { return row[4 + 2 * scale]; }
-  static double& own(double* row, int scale) { return row[3 + 2 * scale]; }
-  static double& matched(double* row, int scale) { return row[4 + 2 * scale]; }
+  static double own(const double* row, int scale) { return row[own_column(scale)]; }
+  static double matched(const double* row, int scale) { return row[matched_column(scale)]; }
+  static double& own(double* row, int scale) { return row[own_column(scale)]; }
+  static double& matched(double* row, int scale) { return row[matched_column(scale)]; }
 
  private:
   std::size_t stride_;
