@@ -555,14 +555,19 @@ TEST(MsdmWindows, CurvatureOfBothMeshesMatchesEachMeshAlone) {
   }
 }
 
-TEST(MsdmWindows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
-  // Two vertices joined by two edges: the lanes would stack the neighbour twice.
+// Two vertices joined by two edges: the lanes would stack the neighbour twice.
+SurfaceGraph two_vertices_joined_twice() {
   SurfaceGraph graph;
   graph.xyz = {0, 0, 0, 1, 0, 0};
   graph.first = {0, 2, 4};
   graph.neighbour = {1, 1, 0, 0};
   graph.dihedral = {0, 0, 0, 0};
   graph.mesh_index = graph.graph_index = {0, 1};
+  return graph;
+}
+
+TEST(MsdmWindows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
+  const SurfaceGraph graph = two_vertices_joined_twice();
   const std::vector<double> field = {1, 2};
   WindowMesh mesh(graph);
   EXPECT_FALSE(mesh.vectorised());
@@ -642,12 +647,7 @@ TEST(Msdm2Windows, VectorWalkGivesThePlainWalksSamples) {
 }
 
 TEST(Msdm2Windows, AVertexListingANeighbourTwiceIsWalkedByThePlainCode) {
-  SurfaceGraph graph;
-  graph.xyz = {0, 0, 0, 1, 0, 0};
-  graph.first = {0, 2, 4};
-  graph.neighbour = {1, 1, 0, 0};
-  graph.dihedral = {0, 0, 0, 0};
-  graph.mesh_index = graph.graph_index = {0, 1};
+  const SurfaceGraph graph = two_vertices_joined_twice();
   WindowFields fields(2, 1);
   const WindowSource source(graph, fields, {2.0});
   EXPECT_FALSE(source.vectorised());
