@@ -241,9 +241,7 @@ std::vector<std::vector<double>> mean_absolute_curvatures(const SurfaceGraph& gr
       if (beta == 0) return;
       for (int k = e.from_ball; k < e.to_ball; ++k) s.sums[k].add(beta, e.edge, exit_fraction(e, r2[k]));
       if (complete && e.to < e.from) return;
-      if (e.to_ball == count) return;
-      const TensorTerm whole(beta, e.edge, 1.0);  // the same in every ball holding the edge
-      for (int k = e.to_ball; k < count; ++k) s.sums[k].add(whole);
+      for (int k = e.to_ball; k < count; ++k) s.sums[k].add(beta, e.edge, 1.0);
     };
     walk_nested_balls(
         graph, v, radii.data(), count, rule, s.walk, [](std::uint32_t, int) {}, on_edge);

@@ -37,32 +37,24 @@ struct PrincipalCurvature {
   std::array<double, 3> dir_max{0, 0, 0};
 };
 
-// One edge's term of the sum below, its upper triangle: (β / |e'|) · e' e'ᵀ with e'
-// the edge (p(to) − p(from)) clipped to `fraction` of its length; none for a clipped
-// edge of no length. Inline, as the walks compute one for every edge.
-struct TensorTerm {
-  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  bool counts = false;
-  TensorTerm(double beta, const double* edge, double fraction) {
-    const double e[3] = {fraction * edge[0], fraction * edge[1], fraction * edge[2]};
-    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    if (!(length > 0)) return;
-    const double s = beta / length;
-    xx = s * e[0] * e[0], xy = s * e[0] * e[1], xz = s * e[0] * e[2];
-    yy = s * e[1] * e[1], yz = s * e[1] * e[2], zz = s * e[2] * e[2];
-    counts = true;
-  }
-};
-
 // The sum of T over walked edges, its upper triangle: β · |e ∩ B| · ê êᵀ per edge,
 // as Σ (β / |e'|) · e' e'ᵀ with e' the clipped edge.
 struct TensorSum {
   double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  void add(const TensorTerm& t) {
-    if (!t.counts) return;
-    xx += t.xx, xy += t.xy, xz += t.xz, yy += t.yy, yz += t.yz, zz += t.zz;
+  // One edge (p(to) − p(from)) clipped to `fraction` of its length; nothing for a
+  // clipped edge of no length. Inline: the walks call it for every edge.
+  void add(double beta, const double* edge, double fraction) {
+    const double e[3] = {fraction * edge[0], fraction * edge[1], fraction * edge[2]};
+    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (!(length > 0)) return;
+    const double s = beta / length;
+    xx += s * e[0] * e[0];
+    xy += s * e[0] * e[1];
+    xz += s * e[0] * e[2];
+    yy += s * e[1] * e[1];
+    yz += s * e[1] * e[2];
+    zz += s * e[2] * e[2];
   }
-  void add(double beta, const double* edge, double fraction) { add(TensorTerm(beta, edge, fraction)); }
   // The tensor of a ball of `radius`: the sum over the area of its disc.
   std::array<double, 9> tensor(double radius) const;
 };

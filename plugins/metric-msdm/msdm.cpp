@@ -17,6 +17,7 @@
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
 #include "rank_pairing.h"
+#include "side_by_side.h"
 #include "surface_graph.h"
 #include "window_walk.h"
 
@@ -50,21 +51,11 @@ void weights_around(const Samples& samples, const double* centre, double sigma, 
   gaussian_weights(points, w.data());
 }
 
-// The sums below run over both windows side by side: each in its own order, as it
-// would alone, but with two chains of additions in flight instead of one.
+// The sums below run over both windows side by side (side_by_side.h).
 struct WeightedSums {
   double weight = 0, sum = 0;
   void add(double w, double x) { weight += w, sum += w * x; }
 };
-
-// add_a(i) for i < a and add_b(i) for i < b, in one loop where both run.
-template <class AddA, class AddB>
-void side_by_side(std::size_t a, AddA&& add_a, std::size_t b, AddB&& add_b) {
-  const std::size_t both = std::min(a, b);
-  for (std::size_t i = 0; i < both; ++i) add_a(i), add_b(i);
-  for (std::size_t i = both; i < a; ++i) add_a(i);
-  for (std::size_t i = both; i < b; ++i) add_b(i);
-}
 
 struct Moments {
   double mean = 0, variance = 0, deviation = 0;

@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cpu_lanes.h"
 #include "curvature.h"
 #include "meshqa/progress.h"
 #include "x86_lanes.h"
@@ -96,8 +95,6 @@ LaneWalk start_window(const WindowMesh& mesh, WindowWalker::Buffers& buffers, Wi
   return w;
 }
 
-#define MESHQA_LANES __attribute__((target("avx512f,avx512vl,avx512dq")))
-
 MESHQA_AVX512_WARNINGS_OFF
 
 // What the plain walk computes of the edges of one group of slots of the vertex
@@ -130,8 +127,7 @@ MESHQA_LANES __attribute__((always_inline)) inline LaneVertex pop(LaneWalk& w) {
 MESHQA_LANES __attribute__((always_inline)) inline LaneEdges measure(const LaneWalk& w, const LaneVertex& u,
                                                                      std::uint32_t chunk, std::uint32_t end) {
   const WindowMesh& mesh = *w.mesh;
-  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0),
-                four = _mm512_set1_pd(4.0);
+  const __m512d zero = _mm512_setzero_pd();
   LaneEdges e;
   const std::uint32_t count = std::min<std::uint32_t>(end - chunk, kLanes);
   e.lanes = static_cast<__mmask8>((1u << count) - 1);
@@ -151,13 +147,8 @@ MESHQA_LANES __attribute__((always_inline)) inline LaneEdges measure(const LaneW
   // detail::sphere_exit in every lane, 1 where the edge is reached.
   const __m512d a =
       _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(e.ex, e.ex), _mm512_mul_pd(e.ey, e.ey)), _mm512_mul_pd(e.ez, e.ez));
-  const __m512d b = _mm512_mul_pd(two, e_rel);
-  const __m512d delta = _mm512_sub_pd(_mm512_mul_pd(b, b), _mm512_mul_pd(_mm512_mul_pd(four, a), u.c));
-  const __m512d root = _mm512_sqrt_pd(_mm512_maskz_mov_pd(_mm512_cmp_pd_mask(delta, zero, _CMP_GT_OQ), delta));
-  __m512d t = _mm512_div_pd(_mm512_sub_pd(root, b), _mm512_mul_pd(two, a));
-  t = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(t, zero, _CMP_GE_OQ), t);
-  t = _mm512_mask_mov_pd(one, _mm512_cmp_pd_mask(t, one, _CMP_LT_OQ), t);
-  e.t = _mm512_mask_mov_pd(one, e.clipped, t);
+  const __m512d t = sphere_exit_lanes(a, _mm512_mul_pd(_mm512_set1_pd(2.0), e_rel), u.c);
+  e.t = _mm512_mask_mov_pd(_mm512_set1_pd(1.0), e.clipped, t);
   return e;
 }
 

@@ -27,6 +27,7 @@
 #include "nearest_first.h"
 #include "nested_windows.h"
 #include "plain_points.h"
+#include "side_by_side.h"
 #include "surface_graph.h"
 
 namespace meshqa {
@@ -380,16 +381,6 @@ class WindowStatistics {
   double sw1_ = 0, sw2_ = 0, m1_ = 0, m2_ = 0, v1_ = 0, v2_ = 0, cov_ = 0;
 };
 
-// One pass over two windows' samples in the same loop, each in its own order: the
-// sums are chains of additions, and two windows keep two chains in flight.
-template <class Add>
-void side_by_side(WindowStatistics& a, WindowStatistics& b, Add add) {
-  const std::size_t both = std::min(a.size(), b.size());
-  for (std::size_t i = 0; i < both; ++i) add(a, i), add(b, i);
-  for (std::size_t i = both; i < a.size(); ++i) add(a, i);
-  for (std::size_t i = both; i < b.size(); ++i) add(b, i);
-}
-
 // Local MSDM2 of two vertices: the mean of each one's scales' scores.
 std::pair<double, double> local_scores_of_two(const std::vector<Msdm2Window>& first,
                                               const std::vector<Msdm2Window>& second, const std::vector<double>& radii,
@@ -399,9 +390,11 @@ std::pair<double, double> local_scores_of_two(const std::vector<Msdm2Window>& fi
     gaussian_weights(first[k], radii[k] / 2, s.w1, s.w2);
     gaussian_weights(second[k], radii[k] / 2, s.second_w1, s.second_w2);
     WindowStatistics a(first[k], s.w1, s.w2), b(second[k], s.second_w1, s.second_w2);
-    side_by_side(a, b, [](WindowStatistics& w, std::size_t i) { w.add_moments(i); });
+    side_by_side(
+        a.size(), [&](std::size_t i) { a.add_moments(i); }, b.size(), [&](std::size_t i) { b.add_moments(i); });
     a.finish_moments(), b.finish_moments();
-    side_by_side(a, b, [](WindowStatistics& w, std::size_t i) { w.add_spreads(i); });
+    side_by_side(
+        a.size(), [&](std::size_t i) { a.add_spreads(i); }, b.size(), [&](std::size_t i) { b.add_spreads(i); });
     sum_first += a.score(), sum_second += b.score();
   }
   const auto scales = static_cast<double>(radii.size());

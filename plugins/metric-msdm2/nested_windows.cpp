@@ -15,7 +15,6 @@
 #include <cmath>
 #include <utility>
 
-#include "cpu_lanes.h"
 #include "x86_lanes.h"
 
 namespace meshqa {
@@ -191,8 +190,6 @@ LaneWalk start(const WindowSource& source, LaneBuffers& buffers, std::uint32_t c
   return w;
 }
 
-#define MESHQA_LANES __attribute__((target("avx512f,avx512vl,avx512dq")))
-
 MESHQA_AVX512_WARNINGS_OFF
 
 // Expands vertex v of ball k: the plain walk's on_vertex, then its edges measured
@@ -208,7 +205,7 @@ MESHQA_LANES __attribute__((always_inline)) inline void expand(LaneWalk& w, std:
   const double d1 = squared_distance3(p, w.o), d2_match = squared_distance3(WindowFields::match(row), w.centre_match);
   for (int j = k; j < w.count; ++j) {
     LaneBall& ball = w.balls[j];
-    const std::size_t need = std::max(ball.samples, ball.edges) + 1 + (end - first) + kLanes;
+    const std::size_t need = ball.samples + 1 + (end - first) + kLanes;  // every edge adds a sample too
     if (ball.room < need) grow(w, j, 2 * need);
     const std::size_t at = ball.samples++;
     ball.own[at] = WindowFields::own(row, j), ball.own_d2[at] = d1;
@@ -334,8 +331,7 @@ MESHQA_LANES void edge_samples(const LaneWalk& w, int k) {
   const __m512d ox = _mm512_set1_pd(w.o[0]), oy = _mm512_set1_pd(w.o[1]), oz = _mm512_set1_pd(w.o[2]);
   const __m512d mx = _mm512_set1_pd(w.centre_match[0]), my = _mm512_set1_pd(w.centre_match[1]),
                 mz = _mm512_set1_pd(w.centre_match[2]);
-  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0),
-                four = _mm512_set1_pd(4.0), r2 = _mm512_set1_pd(ball.r2);
+  const __m512d two = _mm512_set1_pd(2.0), r2 = _mm512_set1_pd(ball.r2);
   const __m256i three = _mm256_set1_epi32(3), stride = _mm256_set1_epi32(static_cast<int>(fields.stride()));
   for (std::size_t i = 0; i < n; i += kLanes) {
     const auto lanes = static_cast<__mmask8>((1u << std::min<std::size_t>(n - i, kLanes)) - 1);
@@ -354,11 +350,7 @@ MESHQA_LANES void edge_samples(const LaneWalk& w, int k) {
         two, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ex, rx), _mm512_mul_pd(ey, ry)), _mm512_mul_pd(ez, rz)));
     const __m512d c = _mm512_sub_pd(
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(rx, rx), _mm512_mul_pd(ry, ry)), _mm512_mul_pd(rz, rz)), r2);
-    const __m512d delta = _mm512_sub_pd(_mm512_mul_pd(b, b), _mm512_mul_pd(_mm512_mul_pd(four, a), c));
-    const __m512d root = _mm512_sqrt_pd(_mm512_maskz_mov_pd(_mm512_cmp_pd_mask(delta, zero, _CMP_GT_OQ), delta));
-    __m512d part = _mm512_div_pd(_mm512_sub_pd(root, b), _mm512_mul_pd(two, a));
-    part = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(part, zero, _CMP_GE_OQ), part);
-    part = _mm512_mask_mov_pd(one, _mm512_cmp_pd_mask(part, one, _CMP_LT_OQ), part);
+    const __m512d part = sphere_exit_lanes(a, b, c);
     const Along along{part, _mm256_mullo_epi32(f, stride), _mm256_mullo_epi32(t, stride)};
     const __m512d sx = _mm512_add_pd(px, _mm512_mul_pd(part, ex)), sy = _mm512_add_pd(py, _mm512_mul_pd(part, ey)),
                   sz = _mm512_add_pd(pz, _mm512_mul_pd(part, ez));
