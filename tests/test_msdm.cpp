@@ -692,6 +692,29 @@ TEST(MsdmPairing, MatchesAPlainScanForEveryWindowShape) {
     }
 }
 
+TEST(MsdmPairing, RunsOfDistancesBeyondTheDoubleRangeInsideAndAtTheEnds) {
+  std::mt19937 random(13);
+  std::vector<std::uint32_t> pair;
+  // Runs of far samples put whole windows, or parts of them, at +∞, inside `to` and
+  // at its ends; the sizes cover full vector groups, a remainder, and both longer sides.
+  const std::pair<std::size_t, std::size_t> sizes[] = {{64, 64}, {64, 70}, {70, 64}, {333, 301}, {301, 333}};
+  for (const auto& [from_size, to_size] : sizes) {
+    SamplePoints from = grid_points(from_size, random), to = grid_points(to_size, random);
+    for (std::size_t i = 20; i < 40; ++i) from.x[i] = 1e300;
+    for (std::size_t i = 30; i < 45; ++i) to.x[i] = -1e300;
+    for (std::size_t i = 0; i < 6; ++i) to.y[i] = to.y[to_size - 1 - i] = 1e300;
+    for (auto kernel : {RankPairing::Kernel::Widest, RankPairing::Kernel::Avx, RankPairing::Kernel::Sse2,
+                        RankPairing::Kernel::Scalar}) {
+      RankPairing(kernel).pair(from, to, pair);
+      EXPECT_EQ(pair, pair_by_scan(from, to))
+          << from_size << " against " << to_size << ", kernel " << static_cast<int>(kernel);
+      RankPairing(kernel).pair(to, from, pair);
+      EXPECT_EQ(pair, pair_by_scan(to, from))
+          << to_size << " against " << from_size << ", kernel " << static_cast<int>(kernel);
+    }
+  }
+}
+
 TEST(MsdmPairing, DistancesBeyondTheDoubleRangeStillPairWithinTheWindow) {
   std::mt19937 random(11);
   // Squared distances overflow to +∞: every candidate ties, and the lowest rank wins.

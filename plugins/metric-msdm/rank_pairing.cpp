@@ -92,44 +92,68 @@ __attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from,
   return i;
 }
 
-// The AVX kernel's steps on registers of eight lanes, then the AVX kernel for the
-// last group of eight.
 MESHQA_AVX512_WARNINGS_OFF
+// The AVX kernel's steps on registers of eight lanes, for the queries i .. i + 15
+// that `lanes_a` and `lanes_b` hold (the others compute on zeros and are not
+// written; the padding is long enough for all sixteen).
+__attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(const SamplePoints& from,
+                                                                               const SamplePoints& padded,
+                                                                               std::size_t i, std::size_t gap,
+                                                                               __mmask8 lanes_a, __mmask8 lanes_b,
+                                                                               std::uint32_t* offset) {
+  const std::size_t span = 4 * gap + 1;
+  const __m512d one = _mm512_set1_pd(1.0), infinity = _mm512_set1_pd(kInfinity);
+  const double *tx = &padded.x[i], *ty = &padded.y[i], *tz = &padded.z[i];
+  const __m512d ax = _mm512_maskz_loadu_pd(lanes_a, &from.x[i]), ay = _mm512_maskz_loadu_pd(lanes_a, &from.y[i]),
+                az = _mm512_maskz_loadu_pd(lanes_a, &from.z[i]);
+  const __m512d bx = _mm512_maskz_loadu_pd(lanes_b, &from.x[i] + 8),
+                by = _mm512_maskz_loadu_pd(lanes_b, &from.y[i] + 8),
+                bz = _mm512_maskz_loadu_pd(lanes_b, &from.z[i] + 8);
+  __m512d best_a = infinity, best_b = infinity, at_a = _mm512_setzero_pd(), at_b = _mm512_setzero_pd();
+  __m512d t = _mm512_setzero_pd();
+  for (std::size_t k = 0; k < span; ++k, t = _mm512_add_pd(t, one)) {
+    const __m512d dxa = _mm512_sub_pd(_mm512_loadu_pd(tx + k), ax);
+    const __m512d dya = _mm512_sub_pd(_mm512_loadu_pd(ty + k), ay);
+    const __m512d dza = _mm512_sub_pd(_mm512_loadu_pd(tz + k), az);
+    const __m512d dxb = _mm512_sub_pd(_mm512_loadu_pd(tx + k + 8), bx);
+    const __m512d dyb = _mm512_sub_pd(_mm512_loadu_pd(ty + k + 8), by);
+    const __m512d dzb = _mm512_sub_pd(_mm512_loadu_pd(tz + k + 8), bz);
+    const __m512d da =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dxa, dxa), _mm512_mul_pd(dya, dya)), _mm512_mul_pd(dza, dza));
+    const __m512d db =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dxb, dxb), _mm512_mul_pd(dyb, dyb)), _mm512_mul_pd(dzb, dzb));
+    const __mmask8 closer_a = _mm512_cmp_pd_mask(da, best_a, _CMP_LT_OQ);
+    const __mmask8 closer_b = _mm512_cmp_pd_mask(db, best_b, _CMP_LT_OQ);
+    best_a = _mm512_min_pd(da, best_a);
+    best_b = _mm512_min_pd(db, best_b);
+    at_a = _mm512_mask_mov_pd(at_a, closer_a, t);
+    at_b = _mm512_mask_mov_pd(at_b, closer_b, t);
+  }
+  if (lanes_a == 0xff && lanes_b == 0xff) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i), _mm512_cvttpd_epi32(at_a));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i + 8), _mm512_cvttpd_epi32(at_b));
+    return;
+  }
+  alignas(32) std::uint32_t group[kWideGroup];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(group), _mm512_cvttpd_epi32(at_a));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(group + 8), _mm512_cvttpd_epi32(at_b));
+  for (std::size_t l = 0; l < kWideGroup; ++l)
+    if ((l < 8 ? lanes_a >> l : lanes_b >> (l - 8)) & 1) offset[i + l] = group[l];
+}
+
+// Every query, the last group of fewer than sixteen masked.
 __attribute__((target("avx512f"))) std::size_t offsets_avx512(const SamplePoints& from, const SamplePoints& padded,
                                                               std::size_t begin, std::size_t end, std::size_t gap,
                                                               std::uint32_t* offset) {
-  const std::size_t span = 4 * gap + 1;
-  const __m512d one = _mm512_set1_pd(1.0), infinity = _mm512_set1_pd(kInfinity);
   std::size_t i = begin;
-  for (; i + kWideGroup <= end; i += kWideGroup) {
-    const double *tx = &padded.x[i], *ty = &padded.y[i], *tz = &padded.z[i];
-    const __m512d ax = _mm512_loadu_pd(&from.x[i]), ay = _mm512_loadu_pd(&from.y[i]), az = _mm512_loadu_pd(&from.z[i]);
-    const __m512d bx = _mm512_loadu_pd(&from.x[i + 8]), by = _mm512_loadu_pd(&from.y[i + 8]),
-                  bz = _mm512_loadu_pd(&from.z[i + 8]);
-    __m512d best_a = infinity, best_b = infinity, at_a = _mm512_setzero_pd(), at_b = _mm512_setzero_pd();
-    __m512d t = _mm512_setzero_pd();
-    for (std::size_t k = 0; k < span; ++k, t = _mm512_add_pd(t, one)) {
-      const __m512d dxa = _mm512_sub_pd(_mm512_loadu_pd(tx + k), ax);
-      const __m512d dya = _mm512_sub_pd(_mm512_loadu_pd(ty + k), ay);
-      const __m512d dza = _mm512_sub_pd(_mm512_loadu_pd(tz + k), az);
-      const __m512d dxb = _mm512_sub_pd(_mm512_loadu_pd(tx + k + 8), bx);
-      const __m512d dyb = _mm512_sub_pd(_mm512_loadu_pd(ty + k + 8), by);
-      const __m512d dzb = _mm512_sub_pd(_mm512_loadu_pd(tz + k + 8), bz);
-      const __m512d da =
-          _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dxa, dxa), _mm512_mul_pd(dya, dya)), _mm512_mul_pd(dza, dza));
-      const __m512d db =
-          _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dxb, dxb), _mm512_mul_pd(dyb, dyb)), _mm512_mul_pd(dzb, dzb));
-      const __mmask8 closer_a = _mm512_cmp_pd_mask(da, best_a, _CMP_LT_OQ);
-      const __mmask8 closer_b = _mm512_cmp_pd_mask(db, best_b, _CMP_LT_OQ);
-      best_a = _mm512_min_pd(da, best_a);
-      best_b = _mm512_min_pd(db, best_b);
-      at_a = _mm512_mask_mov_pd(at_a, closer_a, t);
-      at_b = _mm512_mask_mov_pd(at_b, closer_b, t);
-    }
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i), _mm512_cvttpd_epi32(at_a));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i + 8), _mm512_cvttpd_epi32(at_b));
+  for (; i + kWideGroup <= end; i += kWideGroup) offsets_of_group(from, padded, i, gap, 0xff, 0xff, offset);
+  if (i < end) {
+    const std::size_t left = end - i;
+    const auto lanes_a = static_cast<__mmask8>(left >= 8 ? 0xff : (1u << left) - 1);
+    const auto lanes_b = static_cast<__mmask8>(left <= 8 ? 0 : (1u << (left - 8)) - 1);
+    offsets_of_group(from, padded, i, gap, lanes_a, lanes_b, offset);
   }
-  return offsets_avx(from, padded, i, end, gap, offset);
+  return end;
 }
 MESHQA_AVX512_WARNINGS_ON
 
@@ -191,6 +215,27 @@ void pad(const SampleArray& values, std::size_t front, std::size_t back, SampleA
   std::fill(std::copy(values.begin(), values.end(), middle), padded.end(), kInfinity);
 }
 
+// The kernels' offsets of queries 0 .. done-1 made ranks of `to`. A query whose
+// window lies inside `to` read no padding, so its offset is its answer, even where
+// every distance is +∞ (offset 0 is the window's first rank, as in the scan). Near
+// the ends the lanes read padding; where one kept an offset outside the clipped
+// window (every real distance at +∞), or a query lies past last + 2g (MEPP clips its
+// window to the last rank), the scan answers.
+void offsets_to_ranks(const SamplePoints& from, const SamplePoints& to, std::size_t gap, std::size_t done,
+                      std::vector<std::uint32_t>& pair) {
+  const std::size_t last = to.size() - 1;
+  const std::size_t inside_begin = std::min(2 * gap, done);
+  const std::size_t inside_end = std::max(inside_begin, last >= 2 * gap ? std::min(done, last - 2 * gap + 1) : 0);
+  auto clipped = [&](std::size_t i) {
+    const Window w = window_of(i, gap, to.size());
+    const std::size_t j = i + pair[i] - 2 * gap;  // may wrap below 0; then it fails the test
+    pair[i] = j >= w.lo && j <= w.hi ? static_cast<std::uint32_t>(j) : scan(from, i, to, gap);
+  };
+  for (std::size_t i = 0; i < inside_begin; ++i) clipped(i);
+  for (std::size_t i = inside_begin; i < inside_end; ++i) pair[i] += static_cast<std::uint32_t>(i - 2 * gap);
+  for (std::size_t i = inside_end; i < done; ++i) clipped(i);
+}
+
 }  // namespace
 
 void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::vector<std::uint32_t>& pair) {
@@ -203,13 +248,7 @@ void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::ve
   pad(to.y, 2 * gap, 4 * gap + kWideGroup, padded_.y);
   pad(to.z, 2 * gap, 4 * gap + kWideGroup, padded_.z);
   const std::size_t done = window_offsets(kernel_, from, padded_, 0, n, gap, pair.data());
-  for (std::size_t i = 0; i < done; ++i) {
-    // Queries past last + 2g see only padding, and MEPP clips their window to the
-    // last rank; the scan does that, as it does for a window of distances at +∞.
-    const Window w = window_of(i, gap, to.size());
-    const std::size_t j = i + pair[i] - 2 * gap;  // may wrap below 0; then it fails the test
-    pair[i] = j >= w.lo && j <= w.hi ? static_cast<std::uint32_t>(j) : scan(from, i, to, gap);
-  }
+  offsets_to_ranks(from, to, gap, done, pair);
   for (std::size_t i = done; i < n; ++i) pair[i] = scan(from, i, to, gap);
 }
 
