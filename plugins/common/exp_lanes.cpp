@@ -4,12 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-
-#include "avx512_warnings.h"
-#define MESHQA_X86_KERNELS 1
-#endif
+#include "x86_lanes.h"
 
 namespace meshqa {
 namespace {

@@ -8,12 +8,7 @@
 #include <algorithm>
 #include <limits>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-
-#include "avx512_warnings.h"
-#define MESHQA_X86_KERNELS 1
-#endif
+#include "x86_lanes.h"
 
 namespace meshqa {
 namespace {
@@ -45,11 +40,12 @@ std::uint32_t scan(const SamplePoints& from, std::size_t i, const SamplePoints& 
   return static_cast<std::uint32_t>(best);
 }
 
-// The kernels write, for queries begin .. end-1 in groups of kGroup, the offset in
-// its window (0 .. 4g) of each query's nearest candidate, reading the candidates of
-// query i from padded rank i on (the padding is 2g long). Each lane starts at +∞ on
-// offset 0 and only moves on a strictly smaller distance, so it keeps the lowest
-// rank of a tie; a lane that met only +∞ keeps offset 0, which the caller checks.
+// The kernels write, for queries begin .. end-1 in whole groups (the AVX-512 one
+// masks its last), the offset in its window (0 .. 4g) of each query's nearest
+// candidate, reading the candidates of query i from padded rank i on (the padding is
+// 2g long). Each lane starts at +∞ on offset 0 and only moves on a strictly smaller
+// distance, so it keeps the lowest rank of a tie; a lane that met only +∞ keeps
+// offset 0, which the caller checks.
 
 #ifdef MESHQA_X86_KERNELS
 
@@ -93,15 +89,16 @@ __attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from,
 }
 
 MESHQA_AVX512_WARNINGS_OFF
-// The AVX kernel's steps on registers of eight lanes, for the queries i .. i + 15
-// that `lanes_a` and `lanes_b` hold (the others compute on zeros and are not
-// written; the padding is long enough for all sixteen).
+// The AVX kernel's steps on registers of eight lanes, for the `count` (1 .. 16)
+// queries from i; in a last group of fewer, the other lanes compute on zeros and are
+// not written (the padding is long enough for all sixteen).
 __attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(const SamplePoints& from,
                                                                                const SamplePoints& padded,
-                                                                               std::size_t i, std::size_t gap,
-                                                                               __mmask8 lanes_a, __mmask8 lanes_b,
-                                                                               std::uint32_t* offset) {
+                                                                               std::size_t i, std::size_t count,
+                                                                               std::size_t gap, std::uint32_t* offset) {
   const std::size_t span = 4 * gap + 1;
+  const auto lanes_a = static_cast<__mmask8>(count >= 8 ? 0xff : (1u << count) - 1);
+  const auto lanes_b = static_cast<__mmask8>(count >= kWideGroup ? 0xff : count <= 8 ? 0 : (1u << (count - 8)) - 1);
   const __m512d one = _mm512_set1_pd(1.0), infinity = _mm512_set1_pd(kInfinity);
   const double *tx = &padded.x[i], *ty = &padded.y[i], *tz = &padded.z[i];
   const __m512d ax = _mm512_maskz_loadu_pd(lanes_a, &from.x[i]), ay = _mm512_maskz_loadu_pd(lanes_a, &from.y[i]),
@@ -129,16 +126,11 @@ __attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(c
     at_a = _mm512_mask_mov_pd(at_a, closer_a, t);
     at_b = _mm512_mask_mov_pd(at_b, closer_b, t);
   }
-  if (lanes_a == 0xff && lanes_b == 0xff) {
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i), _mm512_cvttpd_epi32(at_a));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(offset + i + 8), _mm512_cvttpd_epi32(at_b));
-    return;
-  }
   alignas(32) std::uint32_t group[kWideGroup];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(group), _mm512_cvttpd_epi32(at_a));
-  _mm256_store_si256(reinterpret_cast<__m256i*>(group + 8), _mm512_cvttpd_epi32(at_b));
-  for (std::size_t l = 0; l < kWideGroup; ++l)
-    if ((l < 8 ? lanes_a >> l : lanes_b >> (l - 8)) & 1) offset[i + l] = group[l];
+  std::uint32_t* out = count == kWideGroup ? offset + i : group;
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm512_cvttpd_epi32(at_a));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 8), _mm512_cvttpd_epi32(at_b));
+  if (out == group) std::copy_n(group, count, offset + i);
 }
 
 // Every query, the last group of fewer than sixteen masked.
@@ -146,13 +138,8 @@ __attribute__((target("avx512f"))) std::size_t offsets_avx512(const SamplePoints
                                                               std::size_t begin, std::size_t end, std::size_t gap,
                                                               std::uint32_t* offset) {
   std::size_t i = begin;
-  for (; i + kWideGroup <= end; i += kWideGroup) offsets_of_group(from, padded, i, gap, 0xff, 0xff, offset);
-  if (i < end) {
-    const std::size_t left = end - i;
-    const auto lanes_a = static_cast<__mmask8>(left >= 8 ? 0xff : (1u << left) - 1);
-    const auto lanes_b = static_cast<__mmask8>(left <= 8 ? 0 : (1u << (left - 8)) - 1);
-    offsets_of_group(from, padded, i, gap, lanes_a, lanes_b, offset);
-  }
+  for (; i + kWideGroup <= end; i += kWideGroup) offsets_of_group(from, padded, i, kWideGroup, gap, offset);
+  if (i < end) offsets_of_group(from, padded, i, end - i, gap, offset);
   return end;
 }
 MESHQA_AVX512_WARNINGS_ON
@@ -225,7 +212,7 @@ void offsets_to_ranks(const SamplePoints& from, const SamplePoints& to, std::siz
                       std::vector<std::uint32_t>& pair) {
   const std::size_t last = to.size() - 1;
   const std::size_t inside_begin = std::min(2 * gap, done);
-  const std::size_t inside_end = std::max(inside_begin, last >= 2 * gap ? std::min(done, last - 2 * gap + 1) : 0);
+  const std::size_t inside_end = last >= 2 * gap ? std::clamp(last - 2 * gap + 1, inside_begin, done) : inside_begin;
   auto clipped = [&](std::size_t i) {
     const Window w = window_of(i, gap, to.size());
     const std::size_t j = i + pair[i] - 2 * gap;  // may wrap below 0; then it fails the test
