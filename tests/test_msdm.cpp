@@ -561,7 +561,7 @@ SurfaceGraph two_vertices_joined_twice() {
   graph.xyz = {0, 0, 0, 1, 0, 0};
   graph.first = {0, 2, 4};
   graph.neighbour = {1, 1, 0, 0};
-  graph.dihedral = {0, 0, 0, 0};
+  graph.tensor_weight = {0, 0, 0, 0};
   graph.mesh_index = graph.graph_index = {0, 1};
   return graph;
 }

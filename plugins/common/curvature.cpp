@@ -163,11 +163,11 @@ std::array<double, 9> curvature_tensor(const SurfaceGraph& graph, std::uint32_t 
   const bool complete = rule == EdgeRule::Complete;
   TensorSum sum;
   walk_ball(graph, vertex, radius, rule, buffers, [&](const WalkedEdge& step) {
-    const double beta = graph.dihedral[step.slot];
-    if (beta == 0) return;
+    const double weight = graph.tensor_weight[step.slot];
+    if (weight == 0) return;
     // The complete rule sees an edge between two reached vertices from both ends.
     if (complete && step.reached && step.to < step.from) return;
-    sum.add(beta, step.edge, step.fraction);
+    sum.add(weight, step.edge, step.fraction);
   });
   return sum.tensor(radius);
 }
@@ -237,11 +237,11 @@ std::vector<std::vector<double>> mean_absolute_curvatures(const SurfaceGraph& gr
     // An edge belongs to balls from_ball.. and is clipped by those before to_ball;
     // the complete rule counts an edge between two reached vertices once.
     auto on_edge = [&](const NestedEdge& e) {
-      const double beta = graph.dihedral[e.slot];
-      if (beta == 0) return;
-      for (int k = e.from_ball; k < e.to_ball; ++k) s.sums[k].add(beta, e.edge, exit_fraction(e, r2[k]));
+      const double weight = graph.tensor_weight[e.slot];
+      if (weight == 0) return;
+      for (int k = e.from_ball; k < e.to_ball; ++k) s.sums[k].add(weight, e.edge, exit_fraction(e, r2[k]));
       if (complete && e.to < e.from) return;
-      for (int k = e.to_ball; k < count; ++k) s.sums[k].add(beta, e.edge, 1.0);
+      for (int k = e.to_ball; k < count; ++k) s.sums[k].add(weight, e.edge, 1.0);
     };
     walk_nested_balls(
         graph, v, radii.data(), count, rule, s.walk, [](std::uint32_t, int) {}, on_edge);

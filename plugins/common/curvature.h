@@ -37,23 +37,25 @@ struct PrincipalCurvature {
   std::array<double, 3> dir_max{0, 0, 0};
 };
 
-// The sum of T over walked edges, its upper triangle: β · |e ∩ B| · ê êᵀ per edge,
-// as Σ (β / |e'|) · e' e'ᵀ with e' the clipped edge.
+// The sum of T over walked edges, its upper triangle: β · |e ∩ B| · ê êᵀ per edge e,
+// which is (β / |e|) · f · e eᵀ with f the part of e inside the ball, so that the
+// edge's weight β / |e| (SurfaceGraph::tensor_weight) is computed once per edge and
+// the walks need no square root or division per edge.
 struct TensorSum {
   double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  // One edge (p(to) − p(from)) clipped to `fraction` of its length; nothing for a
-  // clipped edge of no length. Inline: the walks call it for every edge.
-  void add(double beta, const double* edge, double fraction) {
-    const double e[3] = {fraction * edge[0], fraction * edge[1], fraction * edge[2]};
-    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    if (!(length > 0)) return;
-    const double s = beta / length;
-    xx += s * e[0] * e[0];
-    xy += s * e[0] * e[1];
-    xz += s * e[0] * e[2];
-    yy += s * e[1] * e[1];
-    yz += s * e[1] * e[2];
-    zz += s * e[2] * e[2];
+  // One edge (p(to) − p(from)) of weight β / |e|, clipped to `fraction` of its
+  // length; nothing where weight · fraction is zero. Inline: the walks call it for
+  // every edge.
+  void add(double weight, const double* edge, double fraction) {
+    const double c = weight * fraction;
+    if (c == 0) return;
+    const double s[3] = {c * edge[0], c * edge[1], c * edge[2]};
+    xx += s[0] * edge[0];
+    xy += s[0] * edge[1];
+    xz += s[0] * edge[2];
+    yy += s[1] * edge[1];
+    yz += s[1] * edge[2];
+    zz += s[2] * edge[2];
   }
   // The tensor of a ball of `radius`: the sum over the area of its disc.
   std::array<double, 9> tensor(double radius) const;

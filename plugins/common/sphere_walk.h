@@ -53,7 +53,7 @@ class WalkBuffers {
 struct WalkedEdge {
   std::uint32_t from = 0;
   std::uint32_t to = 0;
-  std::uint32_t slot = 0;      // index into SurfaceGraph::neighbour / dihedral
+  std::uint32_t slot = 0;      // index into SurfaceGraph::neighbour / tensor_weight
   double edge[3] = {0, 0, 0};  // p(to) − p(from)
   // Part of the edge inside the ball, measured from `from`: 1 when `to` is inside
   // (then `to` is reached), else the parameter where the edge meets the sphere.

@@ -26,8 +26,8 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 Vec3 difference(const Point& a, const Point& b) { return {a.x() - b.x(), a.y() - b.y(), a.z() - b.z()}; }
 
 // The signed angle between the faces on either side of h (pointing at v), as the
-// normal-cycle tensor wants it; zero on the boundary.
-double signed_dihedral(const Mesh& mesh, const std::vector<Vec3>& normals, Halfedge h) {
+// normal-cycle tensor wants it, over the edge's length; zero on the boundary.
+double tensor_weight(const Mesh& mesh, const std::vector<Vec3>& normals, Halfedge h) {
   if (mesh.is_border(mesh.edge(h))) return 0;
   const Vec3& n1 = normals[mesh.face(h).idx()];
   const Vec3& n2 = normals[mesh.face(mesh.opposite(h)).idx()];
@@ -36,9 +36,8 @@ double signed_dihedral(const Mesh& mesh, const std::vector<Vec3>& normals, Halfe
   if (!(length > 0)) return 0;
   const Vec3 c = cross(n1, n2);
   const double sine = (c[0] * e[0] + c[1] * e[1] + c[2] * e[2]) / length;
-  if (sine >= 1) return M_PI / 2;
-  if (sine <= -1) return -M_PI / 2;
-  return std::asin(sine);
+  const double angle = sine >= 1 ? M_PI / 2 : sine <= -1 ? -M_PI / 2 : std::asin(sine);
+  return angle / length;
 }
 
 // Spreads the low 21 bits of x so that two zero bits follow each.
@@ -78,37 +77,50 @@ std::uint64_t MortonGrid::key(const Point& p) const {
 
 namespace {
 
-// Builds the graph with graph vertex i = dense mesh vertex order[i].
+// Builds the graph with graph vertex i = dense mesh vertex order[i]. The rows are
+// made by circulating around each vertex in graph order (MEPP's walks take the
+// neighbours in the order they are met around the vertex), without an intermediate
+// ring in mesh order: that copy and its reading in graph order took half the build.
 SurfaceGraph build_graph(const Mesh& mesh, std::vector<std::uint32_t> order) {
-  // MEPP's walks take the neighbours in the order they are met around the vertex.
-  const OneRing ring = one_ring(mesh, RingOrder::AroundVertex);
-  // The angle is the same seen from either end of an edge: computed once per edge.
-  std::vector<double> edge_dihedral(mesh.number_of_edges() + mesh.number_of_removed_edges(), 0.0);
+  constexpr auto limit = static_cast<std::size_t>(std::numeric_limits<std::uint32_t>::max() - 1);
+  if (mesh.number_of_vertices() > limit || mesh.number_of_halfedges() > limit)
+    throw PreconditionError("the mesh is too large for 32-bit vertex indices (" +
+                            std::to_string(mesh.number_of_vertices()) + " vertices)");
+  // The weight is the same seen from either end of an edge: computed once per edge.
+  std::vector<double> edge_weight(mesh.number_of_edges() + mesh.number_of_removed_edges(), 0.0);
   {
     const std::vector<Vec3> normals = face_normals(mesh);
-    for (Edge e : mesh.edges()) edge_dihedral[e.idx()] = signed_dihedral(mesh, normals, mesh.halfedge(e));
+    for (Edge e : mesh.edges()) edge_weight[e.idx()] = tensor_weight(mesh, normals, mesh.halfedge(e));
   }
   const std::vector<Vertex> handles(mesh.vertices().begin(), mesh.vertices().end());
   const std::size_t n = handles.size();
   SurfaceGraph graph;
   graph.graph_index.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) graph.graph_index[order[i]] = static_cast<std::uint32_t>(i);
+  // The graph index of each mesh vertex handle (removed ones never looked up).
+  std::vector<std::uint32_t> graph_of(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 0);
+  for (std::size_t d = 0; d < n; ++d) graph_of[handles[d].idx()] = graph.graph_index[d];
   graph.mesh_index = std::move(order);
-  graph.xyz.reserve(3 * n);
-  graph.first.reserve(n + 1);
-  graph.neighbour.reserve(ring.neighbours.size());
-  graph.dihedral.reserve(ring.neighbours.size());
+  graph.xyz.resize(3 * n);
+  graph.first.resize(n + 1);
+  graph.neighbour.resize(mesh.number_of_halfedges());  // an upper bound: isolated vertices have none
+  graph.tensor_weight.resize(mesh.number_of_halfedges());
+  std::uint32_t slot = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t v = graph.mesh_index[i];
-    const Point& p = mesh.point(handles[v]);
-    graph.xyz.insert(graph.xyz.end(), {p.x(), p.y(), p.z()});
-    graph.first.push_back(static_cast<std::uint32_t>(graph.neighbour.size()));
-    for (std::uint32_t k = ring.offsets[v]; k < ring.offsets[v + 1]; ++k) {
-      graph.neighbour.push_back(graph.graph_index[ring.neighbours[k]]);
-      graph.dihedral.push_back(edge_dihedral[ring.edges[k]]);
+    const Vertex v = handles[graph.mesh_index[i]];
+    const Point& p = mesh.point(v);
+    graph.xyz[3 * i] = p.x(), graph.xyz[3 * i + 1] = p.y(), graph.xyz[3 * i + 2] = p.z();
+    graph.first[i] = slot;
+    if (mesh.is_isolated(v)) continue;
+    for (Halfedge h : mesh.halfedges_around_target(mesh.halfedge(v))) {
+      graph.neighbour[slot] = graph_of[mesh.source(h).idx()];
+      graph.tensor_weight[slot] = edge_weight[mesh.edge(h).idx()];
+      ++slot;
     }
   }
-  graph.first.push_back(static_cast<std::uint32_t>(graph.neighbour.size()));
+  graph.first[n] = slot;
+  graph.neighbour.resize(slot);
+  graph.tensor_weight.resize(slot);
   return graph;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A flat, read-only copy of what the curvature tensor and the neighbourhood walks
-// read from a mesh: positions, the vertex adjacency in compressed rows, and the
-// signed dihedral angle of every edge. Built once per mesh and shared by every
+// read from a mesh: positions, the vertex adjacency in compressed rows, and each
+// edge's weight in the curvature tensor. Built once per mesh and shared by every
 // radius and scale, so the hot loops touch contiguous arrays instead of the
 // Surface_mesh property maps.
 #pragma once
@@ -30,11 +30,13 @@ struct SurfaceGraph {
   std::vector<std::uint32_t> first;      // n + 1 entries: the slots of v are first[v] .. first[v+1]-1
   std::vector<std::uint32_t> neighbour;  // one slot per (vertex, incident edge), in the order of
                                          // halfedges_around_target(halfedge(v))
-  // Signed dihedral angle of each slot's edge, in radians: asin((n1 × n2)·ê) with n1
-  // the unit normal of the face on the left of the halfedge pointing at v, n2 of the
-  // face across, ê the unit vector from v to the neighbour. Zero on boundary edges
-  // and next to a degenerate face, so they add nothing to the curvature tensor.
-  std::vector<double> dihedral;
+  // β / |e| of each slot's edge e: its signed dihedral angle β = asin((n1 × n2)·ê) in
+  // radians (n1 the unit normal of the face on the left of the halfedge pointing at
+  // v, n2 of the face across, ê the unit vector from v to the neighbour) over its
+  // length, the factor of e eᵀ in the curvature tensor (see TensorSum). Zero on
+  // boundary edges, next to a degenerate face and for an edge of no length, so they
+  // add nothing to the tensor.
+  std::vector<double> tensor_weight;
 
   std::size_t vertex_count() const { return first.empty() ? 0 : first.size() - 1; }
   const double* position(std::uint32_t v) const { return &xyz[3 * static_cast<std::size_t>(v)]; }

@@ -202,21 +202,17 @@ MESHQA_LANES __attribute__((always_inline)) inline void expand_tensor(LaneWalk& 
   const __m512d zero = _mm512_setzero_pd();
   for (std::uint32_t chunk = mesh.graph().first[u.v], end = mesh.graph().first[u.v + 1]; chunk < end; chunk += kLanes) {
     const LaneEdges e = measure(w, u, chunk, end);
-    const __m512d beta = _mm512_maskz_loadu_pd(e.lanes, mesh.graph().dihedral.data() + chunk);
-    const __m512d x = _mm512_mul_pd(e.t, e.ex), y = _mm512_mul_pd(e.t, e.ey), z = _mm512_mul_pd(e.t, e.ez);
-    const __m512d length =
-        _mm512_sqrt_pd(_mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(x, x), _mm512_mul_pd(y, y)), _mm512_mul_pd(z, z)));
-    const __mmask8 added =
-        e.walked & _mm512_cmp_pd_mask(beta, zero, _CMP_NEQ_UQ) & _mm512_cmp_pd_mask(length, zero, _CMP_GT_OQ);
-    const __m512d s = _mm512_div_pd(beta, length);
-    const __m512d sx = _mm512_mul_pd(s, x), sy = _mm512_mul_pd(s, y), sz = _mm512_mul_pd(s, z);
+    const __m512d weight = _mm512_maskz_loadu_pd(e.lanes, mesh.graph().tensor_weight.data() + chunk);
+    const __m512d c = _mm512_mul_pd(weight, e.t);
+    const __mmask8 added = e.walked & _mm512_cmp_pd_mask(c, zero, _CMP_NEQ_UQ);
+    const __m512d sx = _mm512_mul_pd(c, e.ex), sy = _mm512_mul_pd(c, e.ey), sz = _mm512_mul_pd(c, e.ez);
     alignas(64) double term[6][kLanes];
-    _mm512_store_pd(term[0], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sx, x)));
-    _mm512_store_pd(term[1], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sx, y)));
-    _mm512_store_pd(term[2], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sx, z)));
-    _mm512_store_pd(term[3], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sy, y)));
-    _mm512_store_pd(term[4], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sy, z)));
-    _mm512_store_pd(term[5], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sz, z)));
+    _mm512_store_pd(term[0], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sx, e.ex)));
+    _mm512_store_pd(term[1], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sx, e.ey)));
+    _mm512_store_pd(term[2], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sx, e.ez)));
+    _mm512_store_pd(term[3], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sy, e.ey)));
+    _mm512_store_pd(term[4], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sy, e.ez)));
+    _mm512_store_pd(term[5], _mm512_maskz_compress_pd(added, _mm512_mul_pd(sz, e.ez)));
     TensorSum& sum = w.sum;
     for (std::size_t l = 0; l < kLanes; ++l) {
       sum.xx += term[0][l], sum.xy += term[1][l], sum.xz += term[2][l];
