@@ -51,7 +51,8 @@ void weights_around(const Samples& samples, const double* centre, double sigma, 
   gaussian_weights(points, w.data());
 }
 
-// The sums below run over both windows side by side (side_by_side.h).
+// The sums below run over both windows side by side (side_by_side.h); each keeps the
+// order it would have alone.
 struct WeightedSums {
   double weight = 0, sum = 0;
   void add(double w, double x) { weight += w, sum += w * x; }
@@ -61,55 +62,50 @@ struct Moments {
   double mean = 0, variance = 0, deviation = 0;
 };
 
-// Weighted mean, variance and deviation of the curvature of both windows.
-std::pair<Moments, Moments> weighted_moments(const Samples& a, const std::vector<double>& wa, const Samples& b,
-                                             const std::vector<double>& wb) {
-  WeightedSums sa, sb;
-  side_by_side(
-      a.size(), [&](std::size_t i) { sa.add(wa[i], a.value[i]); }, b.size(),
-      [&](std::size_t i) { sb.add(wb[i], b.value[i]); });
-  Moments ma, mb;
-  ma.mean = sa.sum / sa.weight;
-  mb.mean = sb.sum / sb.weight;
-  double va = 0, vb = 0;
-  side_by_side(
-      a.size(),
-      [&](std::size_t i) {
-        const double d = a.value[i] - ma.mean;
-        va += wa[i] * d * d;
-      },
-      b.size(),
-      [&](std::size_t i) {
-        const double d = b.value[i] - mb.mean;
-        vb += wb[i] * d * d;
-      });
-  ma.variance = va / sa.weight, mb.variance = vb / sb.weight;
-  ma.deviation = std::sqrt(ma.variance), mb.deviation = std::sqrt(mb.variance);
-  return {ma, mb};
-}
+struct WindowStatistics {
+  Moments x, y;
+  double covariance = 0;
+};
 
-// The mean of the two halves of MEPP's covariance: Σ w_i (x_i − mean_x)(y_pair(i) −
-// mean_y) / Σ w_i over the samples of one window, each paired with a sample of the
-// other by MEPP's rank-window matching, and the same from the other window.
-double covariance(const Samples& x, const std::vector<double>& wx, double mean_x, const Samples& y,
-                  const std::vector<double>& wy, double mean_y, Scratch& s) {
+// Weighted means, variances and deviations of the curvature of both windows
+// (weights wx and wy), and the mean of the two halves of MEPP's covariance: Σ w_i
+// (x_i − mean_x)(y_pair(i) − mean_y) / Σ w_i over the samples of one window, each
+// paired with a sample of the other by MEPP's rank-window matching, and the same from
+// the other window. MEPP weights both halves by the distance to the distorted mesh's
+// vertex: wx_across for x, wy for y. The variances and the covariance share a pass.
+WindowStatistics window_statistics(const Samples& x, const std::vector<double>& wx,
+                                   const std::vector<double>& wx_across, const Samples& y,
+                                   const std::vector<double>& wy, Scratch& s) {
   s.pairing.pair(x.at, y.at, s.reference_pair);
   s.pairing.pair(y.at, x.at, s.distorted_pair);
+  WeightedSums sx, sy;
+  side_by_side(
+      x.size(), [&](std::size_t i) { sx.add(wx[i], x.value[i]); }, y.size(),
+      [&](std::size_t i) { sy.add(wy[i], y.value[i]); });
+  const double mx = sx.sum / sx.weight, my = sy.sum / sy.weight;
   // (w (x − mean_x)) (y − mean_y), in MEPP's order: exactly the variance for
-  // identical windows.
-  WeightedSums from_x, from_y;
+  // identical windows. The y half's weights are wy, whose sum sy holds.
+  double vx = 0, vy = 0, across = 0, from_x = 0, from_y = 0;
   side_by_side(
       x.size(),
       [&](std::size_t i) {
-        from_x.weight += wx[i];
-        from_x.sum += wx[i] * (x.value[i] - mean_x) * (y.value[s.reference_pair[i]] - mean_y);
+        const double d = x.value[i] - mx;
+        vx += wx[i] * d * d;
+        across += wx_across[i];
+        from_x += wx_across[i] * d * (y.value[s.reference_pair[i]] - my);
       },
       y.size(),
       [&](std::size_t i) {
-        from_y.weight += wy[i];
-        from_y.sum += wy[i] * (y.value[i] - mean_y) * (x.value[s.distorted_pair[i]] - mean_x);
+        const double d = y.value[i] - my;
+        vy += wy[i] * d * d;
+        from_y += wy[i] * d * (x.value[s.distorted_pair[i]] - mx);
       });
-  return (from_x.sum / from_x.weight + from_y.sum / from_y.weight) / 2;
+  WindowStatistics out;
+  out.x.mean = mx, out.y.mean = my;
+  out.x.variance = vx / sx.weight, out.y.variance = vy / sy.weight;
+  out.x.deviation = std::sqrt(out.x.variance), out.y.deviation = std::sqrt(out.y.variance);
+  out.covariance = (from_x / across + from_y / sy.weight) / 2;
+  return out;
 }
 
 struct Fields {
@@ -124,12 +120,11 @@ double local_msdm(const Fields& f, std::uint32_t v, double radius, double sigma,
   if (s.reference.size() == 0 || s.distorted.size() == 0) return 0;  // isolated vertex
   weights_around(s.reference, f.reference.position(v), sigma, s.reference_weight);
   weights_around(s.distorted, f.distorted.position(v), sigma, s.distorted_weight);
-  const auto [x, y] = weighted_moments(s.reference, s.reference_weight, s.distorted, s.distorted_weight);
-  // MEPP weights both halves of the covariance by the distance to the distorted
-  // mesh's vertex.
   weights_around(s.reference, f.distorted.position(v), sigma, s.reference_weight_across);
-  const double cov =
-      covariance(s.reference, s.reference_weight_across, x.mean, s.distorted, s.distorted_weight, y.mean, s);
+  const WindowStatistics w =
+      window_statistics(s.reference, s.reference_weight, s.reference_weight_across, s.distorted, s.distorted_weight, s);
+  const Moments &x = w.x, &y = w.y;
+  const double cov = w.covariance;
   // σxσy as √(σx²σy²): the same value, and exactly the covariance for identical windows.
   const double sxy = std::sqrt(x.variance * y.variance);
   const double luminance = std::abs(x.mean - y.mean) / (std::max(x.mean, y.mean) + 1);
