@@ -47,7 +47,52 @@ std::uint32_t scan(const SamplePoints& from, std::size_t i, const SamplePoints& 
 // distance, so it keeps the lowest rank of a tie; a lane that met only +∞ keeps
 // offset 0, which the caller checks.
 
+// `values[from .. from + count)`, clipped to `values`, with `front` +∞ before and +∞
+// after up to `size` in all.
+void pad_part(const SampleArray& values, std::size_t from, std::size_t count, std::size_t front, std::size_t size,
+              SampleArray& padded) {
+  const std::size_t end = std::min(values.size(), from + count), real = end > from ? end - from : 0;
+  padded.resize(size);  // each part written once
+  const auto middle = padded.begin() + static_cast<std::ptrdiff_t>(front);
+  std::fill(padded.begin(), middle, kInfinity);
+  const auto values_from = values.begin() + static_cast<std::ptrdiff_t>(std::min(from, values.size()));
+  std::fill(std::copy(values_from, values_from + static_cast<std::ptrdiff_t>(real), middle), padded.end(), kInfinity);
+}
+
 #ifdef MESHQA_X86_KERNELS
+
+// Where the AVX-512 kernel reads the candidates of the group of queries from i,
+// ranks i − 2g .. i + 2g + 15 of `to`: `to` itself where they all lie inside it,
+// else a short copy of either end with +∞ beyond it, which saves padding all of
+// `to`. Groups are those of offsets_avx512.
+struct Bands {
+  const SamplePoints* to;
+  const SamplePoints* front;  // 2g of +∞, then ranks from 0: groups from i < 2g
+  const SamplePoints* back;   // ranks from back_rank, then +∞: groups from i ≥ back_from
+  std::size_t gap, back_from, back_rank;
+};
+
+void pad_part(const SamplePoints& values, std::size_t from, std::size_t count, std::size_t front, std::size_t size,
+              SamplePoints& padded) {
+  pad_part(values.x, from, count, front, size, padded.x);
+  pad_part(values.y, from, count, front, size, padded.y);
+  pad_part(values.z, from, count, front, size, padded.z);
+}
+
+Bands make_bands(const SamplePoints& from, const SamplePoints& to, std::size_t gap, SamplePoints& front,
+                 SamplePoints& back) {
+  const std::size_t n = from.size(), m = to.size(), reach = 4 * gap + kWideGroup;  // ranks a group reads
+  pad_part(to, 0, reach, 2 * gap, 2 * gap + reach, front);
+  // The first group from i ≥ 2g whose last candidate, rank i + 2g + 15, lies past the last rank.
+  const std::size_t lowest = std::max(2 * gap, m + 1 > reach - 2 * gap ? m + 1 - (reach - 2 * gap) : 0);
+  const std::size_t back_from = (lowest + kWideGroup - 1) / kWideGroup * kWideGroup;
+  const Bands bands{&to, &front, &back, gap, back_from, back_from - 2 * gap};
+  if (back_from < n) {
+    const std::size_t last_group = (n - 1) / kWideGroup * kWideGroup;
+    pad_part(to, bands.back_rank, m, 0, last_group - back_from + reach, back);
+  }
+  return bands;
+}
 
 __attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from, const SamplePoints& padded,
                                                        std::size_t begin, std::size_t end, std::size_t gap,
@@ -90,17 +135,18 @@ __attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from,
 
 MESHQA_AVX512_WARNINGS_OFF
 // The AVX kernel's steps on registers of eight lanes, for the `count` (1 .. 16)
-// queries from i; in a last group of fewer, the other lanes compute on zeros and are
-// not written (the padding is long enough for all sixteen).
+// queries from i, whose first candidates are tx, ty, tz (query i's window from offset
+// 0, padded); in a last group of fewer, the other lanes compute on zeros and are not
+// written (the padding is long enough for all sixteen).
 __attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(const SamplePoints& from,
-                                                                               const SamplePoints& padded,
-                                                                               std::size_t i, std::size_t count,
-                                                                               std::size_t gap, std::uint32_t* offset) {
+                                                                               const double* tx, const double* ty,
+                                                                               const double* tz, std::size_t i,
+                                                                               std::size_t count, std::size_t gap,
+                                                                               std::uint32_t* offset) {
   const std::size_t span = 4 * gap + 1;
   const auto lanes_a = static_cast<__mmask8>(count >= 8 ? 0xff : (1u << count) - 1);
   const auto lanes_b = static_cast<__mmask8>(count >= kWideGroup ? 0xff : count <= 8 ? 0 : (1u << (count - 8)) - 1);
   const __m512d one = _mm512_set1_pd(1.0), infinity = _mm512_set1_pd(kInfinity);
-  const double *tx = &padded.x[i], *ty = &padded.y[i], *tz = &padded.z[i];
   const __m512d ax = _mm512_maskz_loadu_pd(lanes_a, &from.x[i]), ay = _mm512_maskz_loadu_pd(lanes_a, &from.y[i]),
                 az = _mm512_maskz_loadu_pd(lanes_a, &from.z[i]);
   const __m512d bx = _mm512_maskz_loadu_pd(lanes_b, &from.x[i] + 8),
@@ -133,14 +179,21 @@ __attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(c
   if (out == group) std::copy_n(group, count, offset + i);
 }
 
-// Every query, the last group of fewer than sixteen masked.
-__attribute__((target("avx512f"))) std::size_t offsets_avx512(const SamplePoints& from, const SamplePoints& padded,
-                                                              std::size_t begin, std::size_t end, std::size_t gap,
-                                                              std::uint32_t* offset) {
-  std::size_t i = begin;
-  for (; i + kWideGroup <= end; i += kWideGroup) offsets_of_group(from, padded, i, kWideGroup, gap, offset);
-  if (i < end) offsets_of_group(from, padded, i, end - i, gap, offset);
-  return end;
+// Every query, the last group of fewer than sixteen masked; each group reads its
+// candidates where `bands` says.
+__attribute__((target("avx512f"))) void offsets_avx512(const SamplePoints& from, const Bands& bands,
+                                                       std::uint32_t* offset) {
+  const std::size_t n = from.size();
+  for (std::size_t i = 0; i < n; i += kWideGroup) {
+    const SamplePoints* band = bands.to;
+    std::size_t first = i - 2 * bands.gap;  // the band's index of the group's first candidate
+    if (i < 2 * bands.gap)
+      band = bands.front, first = i;
+    else if (i >= bands.back_from)
+      band = bands.back, first -= bands.back_rank;
+    offsets_of_group(from, band->x.data() + first, band->y.data() + first, band->z.data() + first, i,
+                     std::min(n - i, kWideGroup), bands.gap, offset);
+  }
 }
 MESHQA_AVX512_WARNINGS_ON
 
@@ -184,8 +237,7 @@ std::size_t offsets_sse2(const SamplePoints& from, const SamplePoints& padded, s
 std::size_t window_offsets(RankPairing::Kernel kernel, const SamplePoints& from, const SamplePoints& padded,
                            std::size_t begin, std::size_t end, std::size_t gap, std::uint32_t* offset) {
 #ifdef MESHQA_X86_KERNELS
-  static const bool avx = __builtin_cpu_supports("avx"), avx512 = __builtin_cpu_supports("avx512f");
-  if (kernel == RankPairing::Kernel::Widest && avx512) return offsets_avx512(from, padded, begin, end, gap, offset);
+  static const bool avx = __builtin_cpu_supports("avx");
   if ((kernel == RankPairing::Kernel::Widest || kernel == RankPairing::Kernel::Avx) && avx)
     return offsets_avx(from, padded, begin, end, gap, offset);
   if (kernel != RankPairing::Kernel::Scalar) return offsets_sse2(from, padded, begin, end, gap, offset);
@@ -196,10 +248,7 @@ std::size_t window_offsets(RankPairing::Kernel kernel, const SamplePoints& from,
 
 // `values` with `front` +∞ before and `back` after.
 void pad(const SampleArray& values, std::size_t front, std::size_t back, SampleArray& padded) {
-  padded.resize(front + values.size() + back);  // each part written once
-  const auto middle = padded.begin() + static_cast<std::ptrdiff_t>(front);
-  std::fill(padded.begin(), middle, kInfinity);
-  std::fill(std::copy(values.begin(), values.end(), middle), padded.end(), kInfinity);
+  pad_part(values, 0, values.size(), front, front + values.size() + back, padded);
 }
 
 // The kernels' offsets of queries 0 .. done-1 made ranks of `to`. A query whose
@@ -229,6 +278,14 @@ void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::ve
   const std::size_t n = from.size();
   const std::size_t gap = n > to.size() ? n - to.size() : to.size() - n;
   pair.resize(n);
+#ifdef MESHQA_X86_KERNELS
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (kernel_ == Kernel::Widest && avx512) {
+    offsets_avx512(from, make_bands(from, to, gap, front_, back_), pair.data());
+    offsets_to_ranks(from, to, gap, n, pair);
+    return;
+  }
+#endif
   // Padded rank i is rank i − 2g of `to`, where query i's window starts; the kernels
   // read up to 4g + kWideGroup ranks past the last query.
   pad(to.x, 2 * gap, 4 * gap + kWideGroup, padded_.x);

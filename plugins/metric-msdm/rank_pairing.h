@@ -36,7 +36,8 @@ class RankPairing {
 
  private:
   Kernel kernel_;
-  SamplePoints padded_;  // `to` between runs of +∞, so that clipped windows need no test
+  SamplePoints padded_;        // `to` between runs of +∞, so that clipped windows need no test
+  SamplePoints front_, back_;  // the same for AVX-512, at the ends only
 };
 
 }  // namespace meshqa
