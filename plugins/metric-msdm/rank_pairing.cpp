@@ -154,13 +154,16 @@ __attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(c
                 bz = _mm512_maskz_loadu_pd(lanes_b, &from.z[i] + 8);
   __m512d best_a = infinity, best_b = infinity, at_a = _mm512_setzero_pd(), at_b = _mm512_setzero_pd();
   __m512d t = _mm512_setzero_pd();
+  // Two of the six subtractions are multiply-subtracts by 1 (the same rounding), which
+  // moves work from the adders, which take most of a step, to the multipliers (all
+  // six that way overloaded the multipliers and gained nothing).
   for (std::size_t k = 0; k < span; ++k, t = _mm512_add_pd(t, one)) {
     const __m512d dxa = _mm512_sub_pd(_mm512_loadu_pd(tx + k), ax);
     const __m512d dya = _mm512_sub_pd(_mm512_loadu_pd(ty + k), ay);
-    const __m512d dza = _mm512_sub_pd(_mm512_loadu_pd(tz + k), az);
+    const __m512d dza = _mm512_fmsub_pd(_mm512_loadu_pd(tz + k), one, az);
     const __m512d dxb = _mm512_sub_pd(_mm512_loadu_pd(tx + k + 8), bx);
     const __m512d dyb = _mm512_sub_pd(_mm512_loadu_pd(ty + k + 8), by);
-    const __m512d dzb = _mm512_sub_pd(_mm512_loadu_pd(tz + k + 8), bz);
+    const __m512d dzb = _mm512_fmsub_pd(_mm512_loadu_pd(tz + k + 8), one, bz);
     const __m512d da =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dxa, dxa), _mm512_mul_pd(dya, dya)), _mm512_mul_pd(dza, dza));
     const __m512d db =
