@@ -63,11 +63,15 @@ std::vector<std::uint32_t> dense_vertex_index(const Mesh& mesh) {
   return index;
 }
 
-OneRing one_ring(const Mesh& mesh, RingOrder order) {
+void check_32bit_indices(const Mesh& mesh) {
   constexpr auto limit = static_cast<std::size_t>(std::numeric_limits<std::uint32_t>::max() - 1);
   if (mesh.number_of_vertices() > limit || mesh.number_of_halfedges() > limit)
     throw PreconditionError("the mesh is too large for 32-bit vertex indices (" +
                             std::to_string(mesh.number_of_vertices()) + " vertices)");
+}
+
+OneRing one_ring(const Mesh& mesh) {
+  check_32bit_indices(mesh);
   const std::vector<std::uint32_t> dense = dense_vertex_index(mesh);
   OneRing ring;
   ring.offsets.reserve(mesh.number_of_vertices() + 1);
@@ -80,7 +84,7 @@ OneRing one_ring(const Mesh& mesh, RingOrder order) {
     if (!mesh.is_isolated(v))
       for (Halfedge h : mesh.halfedges_around_target(mesh.halfedge(v)))
         slots.emplace_back(dense[mesh.source(h).idx()], static_cast<std::uint32_t>(mesh.edge(h).idx()));
-    if (order == RingOrder::ByIndex) std::sort(slots.begin(), slots.end());
+    std::sort(slots.begin(), slots.end());
     for (const auto& [neighbour, edge] : slots) {
       ring.neighbours.push_back(neighbour);
       ring.edges.push_back(edge);

@@ -24,12 +24,13 @@ Mesh compacted_copy(const Mesh& mesh);
 // indexed by handle.idx(). Identity on a mesh without removed elements.
 std::vector<std::uint32_t> dense_vertex_index(const Mesh& mesh);
 
-enum class RingOrder {
-  ByIndex,       // neighbours by increasing dense index: sums do not depend on how faces were listed
-  AroundVertex,  // the order of halfedges_around_target(halfedge(v)), as MEPP's walks take them
-};
+// \throw PreconditionError when the mesh has more vertices or halfedges than 32-bit
+// indices can address.
+void check_32bit_indices(const Mesh& mesh);
 
-// The 1-ring of every vertex, in dense vertex order. Isolated vertices have none.
+// The 1-ring of every vertex, in dense vertex order, each ring's neighbours by
+// increasing dense index (so that sums over a ring do not depend on how the faces
+// were listed). Isolated vertices have none.
 struct OneRing {
   std::vector<std::uint32_t> offsets;     // ring of vertex i: [offsets[i], offsets[i + 1])
   std::vector<std::uint32_t> neighbours;  // dense indices
@@ -38,9 +39,8 @@ struct OneRing {
   std::size_t degree(std::size_t v) const { return offsets[v + 1] - offsets[v]; }
 };
 
-// \throw PreconditionError when the mesh has more vertices or halfedges than 32-bit
-// indices can address.
-OneRing one_ring(const Mesh& mesh, RingOrder order);
+// \throw PreconditionError as check_32bit_indices.
+OneRing one_ring(const Mesh& mesh);
 
 // Unit normal of every face, indexed by face handle index: for a triangle the cross
 // product of the two edges leaving its first corner (MEPP2's choice), for a larger

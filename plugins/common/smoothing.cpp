@@ -28,7 +28,7 @@ struct Neighbourhoods {
 };
 
 Neighbourhoods gather_neighbourhoods(const Mesh& mesh, bool preserve_boundaries) {
-  Neighbourhoods n{one_ring(mesh, RingOrder::ByIndex), std::vector<char>(mesh.number_of_vertices(), 0)};
+  Neighbourhoods n{one_ring(mesh), std::vector<char>(mesh.number_of_vertices(), 0)};
   for (Vertex v : mesh.vertices())
     if (mesh.is_isolated(v) || (preserve_boundaries && mesh.is_border(v, false))) n.fixed[v.idx()] = 1;
   return n;

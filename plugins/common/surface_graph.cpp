@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <utility>
 
@@ -82,10 +81,7 @@ namespace {
 // neighbours in the order they are met around the vertex), without an intermediate
 // ring in mesh order: that copy and its reading in graph order took half the build.
 SurfaceGraph build_graph(const Mesh& mesh, std::vector<std::uint32_t> order) {
-  constexpr auto limit = static_cast<std::size_t>(std::numeric_limits<std::uint32_t>::max() - 1);
-  if (mesh.number_of_vertices() > limit || mesh.number_of_halfedges() > limit)
-    throw PreconditionError("the mesh is too large for 32-bit vertex indices (" +
-                            std::to_string(mesh.number_of_vertices()) + " vertices)");
+  check_32bit_indices(mesh);
   // The weight is the same seen from either end of an edge: computed once per edge.
   std::vector<double> edge_weight(mesh.number_of_edges() + mesh.number_of_removed_edges(), 0.0);
   {

@@ -51,7 +51,7 @@ MeshArrays gather(const Mesh& mesh) {
     a.points.push_back(to_vec(mesh.point(v)));
     a.on_border.push_back(mesh.is_isolated(v) || mesh.is_border(v, false) ? 1 : 0);
   }
-  a.ring = one_ring(mesh, RingOrder::ByIndex);
+  a.ring = one_ring(mesh);
   a.vertex_area.assign(a.points.size(), 0.0);
   for (Face f : mesh.faces()) {
     std::array<std::uint32_t, 3> corner{};

@@ -27,7 +27,7 @@ struct Rings {
 };
 
 Rings gather_rings(const Mesh& mesh) {
-  Rings rings{{}, one_ring(mesh, RingOrder::ByIndex)};
+  Rings rings{{}, one_ring(mesh)};
   rings.points.reserve(mesh.number_of_vertices());
   for (Vertex v : mesh.vertices()) {
     const Point& p = mesh.point(v);

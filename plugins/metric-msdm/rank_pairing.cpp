@@ -89,7 +89,7 @@ Bands make_bands(const SamplePoints& from, const SamplePoints& to, std::size_t g
   const Bands bands{&to, &front, &back, gap, back_from, back_from - 2 * gap};
   if (back_from < n) {
     const std::size_t last_group = (n - 1) / kWideGroup * kWideGroup;
-    pad_part(to, bands.back_rank, m, 0, last_group - back_from + reach, back);
+    pad_part(to, bands.back_rank, m - bands.back_rank, 0, last_group - back_from + reach, back);
   }
   return bands;
 }
