@@ -125,7 +125,7 @@ class NearestFirstProjection {
   template <class Node>
   std::pair<bool, Priority> do_intersect_with_priority(const Point& query, const Node& node) const {
     const double d = box_distance(query, node.bbox());
-    return {d <= squared_, -d};
+    return {d < squared_, -d};
   }
 
   const Result& result() const { return closest_; }

@@ -250,13 +250,25 @@ class FacePicker {
   std::unordered_map<std::uint32_t, std::size_t> coincident_;  // dense index → group
 };
 
+// What the matching needs of the other mesh, made before it, beside the curvature:
+// its search tree and the tie rule's face picker.
+struct MatchTarget {
+  MatchTarget(const Mesh& mesh, Msdm2Ties ties)
+      : dense(dense_vertex_index(mesh)), picker(mesh, dense, ties == Msdm2Ties::Geometric) {
+    build_tree(tree, mesh, ties);
+  }
+  Tree tree;
+  std::vector<std::uint32_t> dense;
+  FacePicker picker;
+};
+
 Matching match_onto(const Mesh& walked, const SurfaceGraph& walked_graph, const Mesh& target,
-                    const SurfaceGraph& target_graph, const Tree& tree, Msdm2Ties ties, Progress& progress) {
-  const std::vector<std::uint32_t> target_dense = dense_vertex_index(target);
+                    const SurfaceGraph& target_graph, const MatchTarget& prepared, Msdm2Ties ties, Progress& progress) {
+  const Tree& tree = prepared.tree;
+  const FacePicker& picker = prepared.picker;
   const std::vector<Vertex> handles(walked.vertices().begin(), walked.vertices().end());
   const std::size_t n = handles.size();
-  auto graph_vertex = [&](Vertex c) { return target_graph.graph_index[target_dense[c.idx()]]; };
-  const FacePicker picker(target, target_dense, ties == Msdm2Ties::Geometric);
+  auto graph_vertex = [&](Vertex c) { return target_graph.graph_index[prepared.dense[c.idx()]]; };
   Matching m;
   m.xyz.resize(3 * n);
   m.corner.resize(n);
@@ -467,15 +479,16 @@ Curvatures both_curvatures(const SurfaceGraph& walked, const SurfaceGraph& targe
   return {curvature_fields(walked, radii, maxdim, progress), curvature_fields(target, radii, maxdim, progress)};
 }
 
-// What one direction needs before its windows: the other mesh's search tree and the
-// curvature of both meshes; they are prepared side by side (the tree on one thread).
+// What one direction needs before its windows: the other mesh's search tree and face
+// picker, and the curvature of both meshes; they are prepared side by side (the tree
+// on one thread).
 struct Prepared {
-  std::unique_ptr<Tree> tree = std::make_unique<Tree>();
+  std::unique_ptr<MatchTarget> target;
   Curvatures curvatures;
 };
 
-// One direction, walking `walked` and matching onto `target`; prepared.tree is freed
-// once the vertices are matched.
+// One direction, walking `walked` and matching onto `target`; prepared.target is
+// freed once the vertices are matched.
 DirectionResult one_direction(const Mesh& walked, const SurfaceGraph& walked_graph, const Mesh& target,
                               const SurfaceGraph& target_graph, const Msdm2Params& params, Prepared& prepared,
                               Progress& progress, Span span) {
@@ -483,8 +496,8 @@ DirectionResult one_direction(const Mesh& walked, const SurfaceGraph& walked_gra
   const std::vector<double> factors = curvature_radius_factors(params.scales);
   progress.set_stage("matching vertices to the other surface", span.at(0.15), span.at(0.2));
   const Matching matching =
-      match_onto(walked, walked_graph, target, target_graph, *prepared.tree, params.ties, progress);
-  prepared.tree.reset();
+      match_onto(walked, walked_graph, target, target_graph, *prepared.target, params.ties, progress);
+  prepared.target.reset();
 
   std::vector<double> window_radii;
   window_radii.reserve(factors.size());
@@ -546,7 +559,7 @@ Msdm2Result compute_msdm2(const Mesh& reference, const Mesh& distorted, const Ms
   SurfaceGraph reference_graph, distorted_graph;
   Prepared prepared;
   progress.set_stage("curvature at " + std::to_string(params.scales) + " scales", first.at(0), first.at(0.15));
-  tbb::parallel_invoke([&] { build_tree(*prepared.tree, target, params.ties); },
+  tbb::parallel_invoke([&] { prepared.target = std::make_unique<MatchTarget>(target, params.ties); },
                        [&] {
                          tbb::parallel_invoke([&] { reference_graph = make_surface_graph(reference); },
                                               [&] { distorted_graph = make_surface_graph(distorted); });
@@ -565,8 +578,7 @@ Msdm2Result compute_msdm2(const Mesh& reference, const Mesh& distorted, const Ms
   if (backward) {
     if (forward) {  // the symmetric case: prepare the second direction the same way
       progress.set_stage("curvature at " + std::to_string(params.scales) + " scales", second.at(0), second.at(0.15));
-      prepared.tree = std::make_unique<Tree>();
-      tbb::parallel_invoke([&] { build_tree(*prepared.tree, distorted, params.ties); },
+      tbb::parallel_invoke([&] { prepared.target = std::make_unique<MatchTarget>(distorted, params.ties); },
                            [&] {
                              prepared.curvatures = direction_curvatures(reference, reference_graph, distorted_graph,
                                                                         params.scales, progress);
