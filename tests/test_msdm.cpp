@@ -672,14 +672,25 @@ TEST(Msdm, RefusesBadParameters) {
 namespace meshqa {
 namespace {
 
+// pair_both gives each side's pairs as two scans would.
+void expect_both_ways_as_scans(RankPairing::Kernel kernel, const SamplePoints& x, const SamplePoints& y) {
+  std::vector<std::uint32_t> forth, back;
+  RankPairing(kernel).pair_both(x, y, forth, back);
+  EXPECT_EQ(forth, pair_by_scan(x, y)) << x.size() << " against " << y.size() << ", kernel "
+                                       << static_cast<int>(kernel);
+  EXPECT_EQ(back, pair_by_scan(y, x)) << y.size() << " against " << x.size() << " (both ways), kernel "
+                                      << static_cast<int>(kernel);
+}
+
 TEST(MsdmPairing, MatchesAPlainScanForEveryWindowShape) {
   std::mt19937 random(7);
   std::vector<std::uint32_t> pair;
   // Equal sizes (g = 0), small and large gaps, `from` longer than `to` (queries
-  // past the last rank), windows clipped at both ends, and runs shorter than a
-  // vector group.
-  const std::pair<std::size_t, std::size_t> sizes[] = {{1, 1},   {5, 5},   {40, 40},  {3, 9},    {9, 3},
-                                                       {60, 50}, {50, 60}, {200, 17}, {17, 200}, {613, 597}};
+  // past the last rank), windows clipped at both ends, runs shorter than a vector
+  // group, and odd gaps (4g + 1 steps leave five of a block of eight).
+  const std::pair<std::size_t, std::size_t> sizes[] = {{1, 1},     {5, 5},     {40, 40},   {3, 9},    {9, 3},
+                                                       {60, 50},   {50, 60},   {200, 17},  {17, 200}, {613, 597},
+                                                       {101, 100}, {100, 103}, {405, 400}, {96, 103}};
   for (const auto& [from_size, to_size] : sizes)
     for (int round = 0; round < 5; ++round) {
       const SamplePoints from = grid_points(from_size, random), to = grid_points(to_size, random);
@@ -688,6 +699,7 @@ TEST(MsdmPairing, MatchesAPlainScanForEveryWindowShape) {
         RankPairing(kernel).pair(from, to, pair);
         EXPECT_EQ(pair, pair_by_scan(from, to))
             << from_size << " against " << to_size << ", kernel " << static_cast<int>(kernel);
+        expect_both_ways_as_scans(kernel, from, to);
       }
     }
 }
@@ -711,6 +723,8 @@ TEST(MsdmPairing, RunsOfDistancesBeyondTheDoubleRangeInsideAndAtTheEnds) {
       RankPairing(kernel).pair(to, from, pair);
       EXPECT_EQ(pair, pair_by_scan(to, from))
           << to_size << " against " << from_size << ", kernel " << static_cast<int>(kernel);
+      expect_both_ways_as_scans(kernel, from, to);
+      expect_both_ways_as_scans(kernel, to, from);
     }
   }
 }
@@ -724,6 +738,7 @@ TEST(MsdmPairing, DistancesBeyondTheDoubleRangeStillPairWithinTheWindow) {
                       RankPairing::Kernel::Scalar}) {
     RankPairing(kernel).pair(from, to, pair);
     EXPECT_EQ(pair, pair_by_scan(from, to)) << "kernel " << static_cast<int>(kernel);
+    expect_both_ways_as_scans(kernel, from, to);
   }
 }
 

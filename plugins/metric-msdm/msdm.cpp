@@ -76,8 +76,7 @@ struct WindowStatistics {
 WindowStatistics window_statistics(const Samples& x, const std::vector<double>& wx,
                                    const std::vector<double>& wx_across, const Samples& y,
                                    const std::vector<double>& wy, Scratch& s) {
-  s.pairing.pair(x.at, y.at, s.reference_pair);
-  s.pairing.pair(y.at, x.at, s.distorted_pair);
+  s.pairing.pair_both(x.at, y.at, s.reference_pair, s.distorted_pair);
   WeightedSums sx, sy;
   side_by_side(
       x.size(), [&](std::size_t i) { sx.add(wx[i], x.value[i]); }, y.size(),

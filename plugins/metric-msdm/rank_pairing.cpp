@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "x86_lanes.h"
 
@@ -134,30 +135,48 @@ __attribute__((target("avx"))) std::size_t offsets_avx(const SamplePoints& from,
 }
 
 MESHQA_AVX512_WARNINGS_OFF
-// The AVX kernel's steps on registers of eight lanes, for the `count` (1 .. 16)
-// queries from i, whose first candidates are tx, ty, tz (query i's window from offset
-// 0, padded); in a last group of fewer, the other lanes compute on zeros and are not
-// written (the padding is long enough for all sixteen).
-__attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(const SamplePoints& from,
-                                                                               const double* tx, const double* ty,
-                                                                               const double* tz, std::size_t i,
-                                                                               std::size_t count, std::size_t gap,
-                                                                               std::uint32_t* offset) {
-  const std::size_t span = 4 * gap + 1;
-  const auto lanes_a = static_cast<__mmask8>(count >= 8 ? 0xff : (1u << count) - 1);
-  const auto lanes_b = static_cast<__mmask8>(count >= kWideGroup ? 0xff : count <= 8 ? 0 : (1u << (count - 8)) - 1);
-  const __m512d one = _mm512_set1_pd(1.0), infinity = _mm512_set1_pd(kInfinity);
-  const __m512d ax = _mm512_maskz_loadu_pd(lanes_a, &from.x[i]), ay = _mm512_maskz_loadu_pd(lanes_a, &from.y[i]),
-                az = _mm512_maskz_loadu_pd(lanes_a, &from.z[i]);
-  const __m512d bx = _mm512_maskz_loadu_pd(lanes_b, &from.x[i] + 8),
-                by = _mm512_maskz_loadu_pd(lanes_b, &from.y[i] + 8),
-                bz = _mm512_maskz_loadu_pd(lanes_b, &from.z[i] + 8);
-  __m512d best_a = infinity, best_b = infinity, at_a = _mm512_setzero_pd(), at_b = _mm512_setzero_pd();
-  __m512d t = _mm512_setzero_pd();
-  // Two of the six subtractions are multiply-subtracts by 1 (the same rounding), which
-  // moves work from the adders, which take most of a step, to the multipliers (all
-  // six that way overloaded the multipliers and gained nothing).
-  for (std::size_t k = 0; k < span; ++k, t = _mm512_add_pd(t, one)) {
+// For pair_both: the nearest query (row) of every candidate (column), column c at
+// value[c] and row[c] (c may be below 0 or past the last rank: padding); the value
+// stays +∞, and the row unwritten, where no finite distance was met.
+struct ColumnBests {
+  double* value;
+  double* row;
+};
+
+// The steps of one group of sixteen queries (rows) i .. i + 15: at step k lane l
+// measures row i + l against candidate (column) c0 + k + l, c0 = i − 2g, and each
+// row keeps its nearest column (the AVX kernel's steps on registers of eight lanes).
+// With kColumns the same distances also give each column its nearest row: steps go
+// in blocks of eight, and the columns c0 + k0 .. c0 + k0 + 23 that block k0 meets
+// are held in three registers; a step's distances are moved into their columns'
+// lanes by a constant shift (the step's place in the block), and each lane keeps the
+// step of its nearest row. Within a group a column meets its rows from the highest
+// down, so a tie takes the later step.
+template <bool kColumns>
+struct GroupSteps {
+  const double *tx, *ty, *tz;              // the group's first candidates
+  __m512d ax, ay, az, bx, by, bz;          // the rows, NaN past the last
+  __m512d best_a, best_b, at_a, at_b;      // each row's nearest distance and its offset
+  __m512d column_best[3], column_step[3];  // the block's columns
+
+  __attribute__((target("avx512f"), always_inline)) inline void take(int r, __m512d d, __mmask8 lanes, __m512d t) {
+    const __mmask8 nearer = _mm512_mask_cmp_pd_mask(lanes, d, column_best[r], _CMP_LE_OQ);
+    column_best[r] = _mm512_mask_mov_pd(column_best[r], nearer, d);
+    column_step[r] = _mm512_mask_mov_pd(column_step[r], nearer, t);
+  }
+
+  template <int kShift>
+  __attribute__((target("avx512f"), always_inline)) static inline __m512d shifted(__m512d high, __m512d low) {
+    return _mm512_castsi512_pd(_mm512_alignr_epi64(_mm512_castpd_si512(high), _mm512_castpd_si512(low), 8 - kShift));
+  }
+
+  // Step k, the kShift-th of its block; t is k as a double.
+  template <int kShift>
+  __attribute__((target("avx512f"), always_inline)) inline void step(std::size_t k, __m512d t) {
+    const __m512d one = _mm512_set1_pd(1.0);
+    // Two of the six subtractions are multiply-subtracts by 1 (the same rounding),
+    // which moves work from the adders, which take most of a step, to the
+    // multipliers (all six that way overloaded the multipliers and gained nothing).
     const __m512d dxa = _mm512_sub_pd(_mm512_loadu_pd(tx + k), ax);
     const __m512d dya = _mm512_sub_pd(_mm512_loadu_pd(ty + k), ay);
     const __m512d dza = _mm512_fmsub_pd(_mm512_loadu_pd(tz + k), one, az);
@@ -174,18 +193,97 @@ __attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(c
     best_b = _mm512_min_pd(db, best_b);
     at_a = _mm512_mask_mov_pd(at_a, closer_a, t);
     at_b = _mm512_mask_mov_pd(at_b, closer_b, t);
+    if constexpr (kColumns) {
+      if constexpr (kShift == 0) {
+        take(0, da, 0xff, t);
+        take(1, db, 0xff, t);
+      } else {
+        take(0, shifted<kShift>(da, da), static_cast<__mmask8>(0xff << kShift), t);
+        take(1, shifted<kShift>(db, da), 0xff, t);
+        take(2, shifted<kShift>(db, db), static_cast<__mmask8>((1u << kShift) - 1), t);
+      }
+    }
+  }
+
+  // The steps of the block from k0 (t0 = k0) that lie before `span`.
+  template <int... kShifts>
+  __attribute__((target("avx512f"), always_inline)) inline void block(std::size_t k0, __m512d t0, std::size_t span,
+                                                                      std::integer_sequence<int, kShifts...>) {
+    ((k0 + kShifts < span ? step<kShifts>(k0 + kShifts, _mm512_add_pd(t0, _mm512_set1_pd(kShifts))) : void()), ...);
+  }
+
+  // Merges the block's first register, columns c0 + u .. c0 + u + 7 of the group from
+  // row i, into `columns` where strictly nearer (earlier groups hold lower rows,
+  // which win a tie), and moves the other two down.
+  __attribute__((target("avx512f"), always_inline)) inline void next_block(const ColumnBests& columns,
+                                                                           std::ptrdiff_t c0, std::size_t u,
+                                                                           std::size_t i) {
+    const std::ptrdiff_t column = c0 + static_cast<std::ptrdiff_t>(u);
+    double* value = columns.value + column;
+    const __mmask8 nearer = _mm512_cmp_pd_mask(column_best[0], _mm512_loadu_pd(value), _CMP_LT_OQ);
+    // Lane l: column u + l relative to c0, met at step k by row i + u + l − k.
+    const __m512d row =
+        _mm512_sub_pd(_mm512_add_pd(_mm512_set1_pd(static_cast<double>(i + u)), _mm512_set_pd(7, 6, 5, 4, 3, 2, 1, 0)),
+                      column_step[0]);
+    _mm512_mask_storeu_pd(value, nearer, column_best[0]);
+    _mm512_mask_storeu_pd(columns.row + column, nearer, row);
+    column_best[0] = column_best[1], column_step[0] = column_step[1];
+    column_best[1] = column_best[2], column_step[1] = column_step[2];
+    column_best[2] = _mm512_set1_pd(kInfinity);
+  }
+};
+
+// Offsets for the `count` (1 .. 16) queries from i, whose first candidates are tx,
+// ty, tz (query i's window from offset 0, padded); in a last group of fewer, the
+// other lanes compute on NaN, never nearer, and are not written (the padding is long
+// enough for all sixteen). With kColumns, each column's nearest row is merged into
+// `columns`.
+template <bool kColumns>
+__attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(
+    const SamplePoints& from, const double* tx, const double* ty, const double* tz, std::size_t i, std::size_t count,
+    std::size_t gap, std::uint32_t* offset, const ColumnBests& columns) {
+  const std::size_t span = 4 * gap + 1;
+  const auto lanes_a = static_cast<__mmask8>(count >= 8 ? 0xff : (1u << count) - 1);
+  const auto lanes_b = static_cast<__mmask8>(count >= kWideGroup ? 0xff : count <= 8 ? 0 : (1u << (count - 8)) - 1);
+  const __m512d infinity = _mm512_set1_pd(kInfinity), nan = _mm512_set1_pd(std::numeric_limits<double>::quiet_NaN());
+  GroupSteps<kColumns> g{tx,
+                         ty,
+                         tz,
+                         _mm512_mask_loadu_pd(nan, lanes_a, &from.x[i]),
+                         _mm512_mask_loadu_pd(nan, lanes_a, &from.y[i]),
+                         _mm512_mask_loadu_pd(nan, lanes_a, &from.z[i]),
+                         _mm512_mask_loadu_pd(nan, lanes_b, &from.x[i] + 8),
+                         _mm512_mask_loadu_pd(nan, lanes_b, &from.y[i] + 8),
+                         _mm512_mask_loadu_pd(nan, lanes_b, &from.z[i] + 8),
+                         infinity,
+                         infinity,
+                         _mm512_setzero_pd(),
+                         _mm512_setzero_pd(),
+                         {infinity, infinity, infinity},
+                         {infinity, infinity, infinity}};
+  const std::ptrdiff_t c0 = static_cast<std::ptrdiff_t>(i) - static_cast<std::ptrdiff_t>(2 * gap);
+  const auto shifts = std::make_integer_sequence<int, 8>{};
+  std::size_t k0 = 0;
+  for (__m512d t0 = _mm512_setzero_pd(); k0 < span; k0 += 8, t0 = _mm512_add_pd(t0, _mm512_set1_pd(8))) {
+    g.block(k0, t0, span, shifts);
+    if constexpr (kColumns) g.next_block(columns, c0, k0, i);
+  }
+  if constexpr (kColumns) {  // the columns past the last block's first eight
+    g.next_block(columns, c0, k0, i);
+    g.next_block(columns, c0, k0 + 8, i);
   }
   alignas(32) std::uint32_t group[kWideGroup];
   std::uint32_t* out = count == kWideGroup ? offset + i : group;
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm512_cvttpd_epi32(at_a));
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 8), _mm512_cvttpd_epi32(at_b));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm512_cvttpd_epi32(g.at_a));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 8), _mm512_cvttpd_epi32(g.at_b));
   if (out == group) std::copy_n(group, count, offset + i);
 }
 
 // Every query, the last group of fewer than sixteen masked; each group reads its
 // candidates where `bands` says.
+template <bool kColumns>
 __attribute__((target("avx512f"))) void offsets_avx512(const SamplePoints& from, const Bands& bands,
-                                                       std::uint32_t* offset) {
+                                                       std::uint32_t* offset, const ColumnBests& columns) {
   const std::size_t n = from.size();
   for (std::size_t i = 0; i < n; i += kWideGroup) {
     const SamplePoints* band = bands.to;
@@ -194,8 +292,8 @@ __attribute__((target("avx512f"))) void offsets_avx512(const SamplePoints& from,
       band = bands.front, first = i;
     else if (i >= bands.back_from)
       band = bands.back, first -= bands.back_rank;
-    offsets_of_group(from, band->x.data() + first, band->y.data() + first, band->z.data() + first, i,
-                     std::min(n - i, kWideGroup), bands.gap, offset);
+    offsets_of_group<kColumns>(from, band->x.data() + first, band->y.data() + first, band->z.data() + first, i,
+                               std::min(n - i, kWideGroup), bands.gap, offset, columns);
   }
 }
 MESHQA_AVX512_WARNINGS_ON
@@ -284,7 +382,7 @@ void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::ve
 #ifdef MESHQA_X86_KERNELS
   static const bool avx512 = __builtin_cpu_supports("avx512f");
   if (kernel_ == Kernel::Widest && avx512) {
-    offsets_avx512(from, make_bands(from, to, gap, front_, back_), pair.data());
+    offsets_avx512<false>(from, make_bands(from, to, gap, front_, back_), pair.data(), ColumnBests{});
     offsets_to_ranks(from, to, gap, n, pair);
     return;
   }
@@ -297,6 +395,33 @@ void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::ve
   const std::size_t done = window_offsets(kernel_, from, padded_, 0, n, gap, pair.data());
   offsets_to_ranks(from, to, gap, done, pair);
   for (std::size_t i = done; i < n; ++i) pair[i] = scan(from, i, to, gap);
+}
+
+void RankPairing::pair_both(const SamplePoints& x, const SamplePoints& y, std::vector<std::uint32_t>& x_to_y,
+                            std::vector<std::uint32_t>& y_to_x) {
+#ifdef MESHQA_X86_KERNELS
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (kernel_ == Kernel::Widest && avx512) {
+    const std::size_t n = x.size(), m = y.size();
+    const std::size_t gap = n > m ? n - m : m - n;
+    // Columns from −2g (the first group's first) to n + 2g + 22 (the last group's
+    // last block).
+    const std::size_t below = 2 * gap, size = below + n + 2 * gap + 3 * kWideGroup;
+    column_value_.assign(size, kInfinity);
+    column_row_.resize(size);  // written wherever a value is
+    const ColumnBests columns{column_value_.data() + below, column_row_.data() + below};
+    x_to_y.resize(n);
+    offsets_avx512<true>(x, make_bands(x, y, gap, front_, back_), x_to_y.data(), columns);
+    offsets_to_ranks(x, y, gap, n, x_to_y);
+    // A column that met only +∞ has no row; the scan answers it.
+    y_to_x.resize(m);
+    for (std::size_t j = 0; j < m; ++j)
+      y_to_x[j] = columns.value[j] < kInfinity ? static_cast<std::uint32_t>(columns.row[j]) : scan(y, j, x, gap);
+    return;
+  }
+#endif
+  pair(x, y, x_to_y);
+  pair(y, x, y_to_x);
 }
 
 }  // namespace meshqa

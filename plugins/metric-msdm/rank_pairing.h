@@ -34,10 +34,17 @@ class RankPairing {
   // `to` must not be empty.
   void pair(const SamplePoints& from, const SamplePoints& to, std::vector<std::uint32_t>& pair);
 
+  // pair(x, y, x_to_y) and pair(y, x, y_to_x) at once: both read the same distances
+  // (|i − j| ≤ 2g either way), which the AVX-512 kernel computes once. Neither may
+  // be empty.
+  void pair_both(const SamplePoints& x, const SamplePoints& y, std::vector<std::uint32_t>& x_to_y,
+                 std::vector<std::uint32_t>& y_to_x);
+
  private:
   Kernel kernel_;
-  SamplePoints padded_;        // `to` between runs of +∞, so that clipped windows need no test
-  SamplePoints front_, back_;  // the same for AVX-512, at the ends only
+  SamplePoints padded_;                    // `to` between runs of +∞, so that clipped windows need no test
+  SamplePoints front_, back_;              // the same for AVX-512, at the ends only
+  SampleArray column_value_, column_row_;  // pair_both's nearest row of each column
 };
 
 }  // namespace meshqa
