@@ -279,6 +279,14 @@ __attribute__((target("avx512f"), always_inline)) inline void offsets_of_group(
   if (out == group) std::copy_n(group, count, offset + i);
 }
 
+// values[0 .. n) = +∞, eight at a time (std::fill stores one at a time here).
+__attribute__((target("avx512f"))) void fill_infinity(double* values, std::size_t n) {
+  const __m512d infinity = _mm512_set1_pd(kInfinity);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) _mm512_storeu_pd(values + i, infinity);
+  _mm512_mask_storeu_pd(values + i, static_cast<__mmask8>((1u << (n - i)) - 1), infinity);
+}
+
 // Every query, the last group of fewer than sixteen masked; each group reads its
 // candidates where `bands` says.
 template <bool kColumns>
@@ -407,7 +415,8 @@ void RankPairing::pair_both(const SamplePoints& x, const SamplePoints& y, std::v
     // Columns from −2g (the first group's first) to n + 2g + 22 (the last group's
     // last block).
     const std::size_t below = 2 * gap, size = below + n + 2 * gap + 3 * kWideGroup;
-    column_value_.assign(size, kInfinity);
+    column_value_.resize(size);
+    fill_infinity(column_value_.data(), size);
     column_row_.resize(size);  // written wherever a value is
     const ColumnBests columns{column_value_.data() + below, column_row_.data() + below};
     x_to_y.resize(n);
