@@ -3,8 +3,10 @@
 // the nearer of two boxes first. CGAL 5.5's closest_point() always opens the left
 // box first, so it often walks a far subtree before the near one has shrunk the
 // search sphere; going nearest first, the sphere is small early and most boxes are
-// never opened. The answer is the same closest distance: only boxes farther than
-// the best point found so far are skipped, exactly as in CGAL's own traversal.
+// never opened. The answer is the same closest distance: only boxes no nearer than
+// the best point found so far are skipped (a triangle in a box at that distance
+// could only tie, and a tie does not replace the best; CGAL's own traversal opens
+// those too).
 #pragma once
 
 #include <CGAL/AABB_tree.h>
