@@ -355,6 +355,18 @@ std::size_t window_offsets(RankPairing::Kernel kernel, const SamplePoints& from,
   return begin;
 }
 
+// g, which sets the pairing's rank windows: 2g either side.
+std::size_t gap_between(const SamplePoints& from, const SamplePoints& to) {
+  return from.size() > to.size() ? from.size() - to.size() : to.size() - from.size();
+}
+
+#ifdef MESHQA_X86_KERNELS
+bool widest_is_avx512(RankPairing::Kernel kernel) {
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  return kernel == RankPairing::Kernel::Widest && avx512;
+}
+#endif
+
 // `values` with `front` +∞ before and `back` after.
 void pad(const SampleArray& values, std::size_t front, std::size_t back, SampleArray& padded) {
   pad_part(values, 0, values.size(), front, front + values.size() + back, padded);
@@ -385,11 +397,10 @@ void offsets_to_ranks(const SamplePoints& from, const SamplePoints& to, std::siz
 
 void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::vector<std::uint32_t>& pair) {
   const std::size_t n = from.size();
-  const std::size_t gap = n > to.size() ? n - to.size() : to.size() - n;
+  const std::size_t gap = gap_between(from, to);
   pair.resize(n);
 #ifdef MESHQA_X86_KERNELS
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  if (kernel_ == Kernel::Widest && avx512) {
+  if (widest_is_avx512(kernel_)) {
     offsets_avx512<false>(from, make_bands(from, to, gap, front_, back_), pair.data(), ColumnBests{});
     offsets_to_ranks(from, to, gap, n, pair);
     return;
@@ -408,10 +419,8 @@ void RankPairing::pair(const SamplePoints& from, const SamplePoints& to, std::ve
 void RankPairing::pair_both(const SamplePoints& x, const SamplePoints& y, std::vector<std::uint32_t>& x_to_y,
                             std::vector<std::uint32_t>& y_to_x) {
 #ifdef MESHQA_X86_KERNELS
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  if (kernel_ == Kernel::Widest && avx512) {
-    const std::size_t n = x.size(), m = y.size();
-    const std::size_t gap = n > m ? n - m : m - n;
+  if (widest_is_avx512(kernel_)) {
+    const std::size_t n = x.size(), m = y.size(), gap = gap_between(x, y);
     // Columns from −2g (the first group's first) to n + 2g + 22 (the last group's
     // last block).
     const std::size_t below = 2 * gap, size = below + n + 2 * gap + 3 * kWideGroup;
