@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -18,6 +20,7 @@
 #include "msdm.h"
 #include "msdm2.h"
 #include "nested_windows.h"
+#include "principal_lanes.h"
 #include "rank_pairing.h"
 #include "smoothing.h"
 #include "sphere_walk.h"
@@ -185,6 +188,90 @@ TEST(Curvature, MeanAbsoluteMatchesThePrincipalCurvatures) {
   for (std::size_t v = 0; v < mean.size(); ++v) {
     const double expected = (std::abs(principal[v].kmin) + std::abs(principal[v].kmax)) / 2;
     EXPECT_NEAR(mean[v], expected, 1e-12 * (1 + expected)) << "vertex " << v;
+  }
+}
+
+// Q diag(l) Qᵀ for a random rotation Q, as the six entries xx, xy, xz, yy, yz, zz.
+std::array<double, 6> rotated_diagonal(const std::array<double, 3>& l, std::mt19937& random) {
+  std::normal_distribution<double> normal;
+  double q[4] = {normal(random), normal(random), normal(random), normal(random)};
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double& c : q) c /= norm;
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  const double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                          {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                          {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+  auto entry = [&](int i, int j) {
+    return m[i][0] * l[0] * m[j][0] + m[i][1] * l[1] * m[j][1] + m[i][2] * l[2] * m[j][2];
+  };
+  return {entry(0, 0), entry(0, 1), entry(0, 2), entry(1, 1), entry(1, 2), entry(2, 2)};
+}
+
+// (|λa| + |λb|) / 2 of the two eigenvalues of largest magnitude.
+double two_largest_magnitudes(std::array<double, 3> l) {
+  for (double& v : l) v = std::abs(v);
+  std::sort(l.begin(), l.end());
+  return (l[1] + l[2]) / 2;
+}
+
+TEST(PrincipalLanes, KnownEigenvaluesIncludingNearDoubleRoots) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  std::vector<std::array<double, 3>> spectra = {
+      {1, 1, 1},  {0, 0, 0},           {2, 0, 0},          {-3, 1, 1},         {1, 1, 0},        {1, -1, 0},
+      {5, 5, -5}, {1e-150, 2e-150, 0}, {1e150, -1e149, 0}, {1, 1 + 1e-9, 0.3}, {1, 1 + 1e-12, 0}};
+  for (int i = 0; i < 500; ++i) spectra.push_back({uniform(random), uniform(random), uniform(random)});
+  for (int i = 0; i < 200; ++i) {  // two eigenvalues a hair apart, as at umbilics and along creases
+    const double a = uniform(random), gap = std::pow(10.0, -4 - i % 10);
+    spectra.push_back({a, a * (1 + gap), uniform(random) * 0.01});
+  }
+  for (const auto& l : spectra) {
+    const auto t = rotated_diagonal(l, random);
+    const double scale = std::max({std::abs(l[0]), std::abs(l[1]), std::abs(l[2])});
+    EXPECT_NEAR(mean_absolute_principal(t[0], t[1], t[2], t[3], t[4], t[5]), two_largest_magnitudes(l), 4e-15 * scale)
+        << l[0] << " " << l[1] << " " << l[2];
+  }
+}
+
+TEST(PrincipalLanes, LanesGiveTheScalarBits) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  std::vector<std::array<double, 6>> tensors;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = uniform(random);
+    const std::array<double, 3> l = i % 4 == 0   ? std::array<double, 3>{a, a, uniform(random)}
+                                    : i % 4 == 1 ? std::array<double, 3>{a, a * (1 + 1e-10), 0}
+                                                 : std::array<double, 3>{a, uniform(random), uniform(random)};
+    tensors.push_back(i % 4 == 3 ? std::array<double, 6>{a, uniform(random), uniform(random), uniform(random),
+                                                         uniform(random), uniform(random)}
+                                 : rotated_diagonal(l, random));
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const auto& t : {std::array<double, 6>{2, 0, 0, 2, 0, 2},
+                        {0, 0, 0, 0, 0, 0},
+                        {1, 0, 0, 0, 0, 0},
+                        {nan, 0, 0, 1, 0, 1},
+                        {1, inf, 0, 1, 0, 1},
+                        {-0.0, 0, 0, -0.0, 0, 0},
+                        {1e-300, 0, 1e-300, 0, 0, 0}})
+    tensors.push_back(t);
+  std::vector<double> entry[6];
+  for (const auto& t : tensors)
+    for (int k = 0; k < 6; ++k) entry[k].push_back(t[k]);
+  const SymmetricTensors all{entry[0].data(), entry[1].data(), entry[2].data(), entry[3].data(),
+                             entry[4].data(), entry[5].data(), tensors.size()};
+  std::vector<double> widest(tensors.size()), scalar(tensors.size());
+  mean_absolute_principals(all, widest.data(), PrincipalKernel::Widest);
+  mean_absolute_principals(all, scalar.data(), PrincipalKernel::Scalar);
+  for (std::size_t i = 0; i < tensors.size(); ++i) {
+    const auto& t = tensors[i];
+    const double one = mean_absolute_principal(t[0], t[1], t[2], t[3], t[4], t[5]);
+    EXPECT_EQ(std::memcmp(&one, &scalar[i], sizeof(double)), 0) << "tensor " << i;
+    if (std::isnan(scalar[i]))
+      EXPECT_TRUE(std::isnan(widest[i])) << "tensor " << i;
+    else
+      EXPECT_EQ(std::memcmp(&widest[i], &scalar[i], sizeof(double)), 0)
+          << "tensor " << i << ": " << widest[i] << " vs " << scalar[i];
   }
 }
 

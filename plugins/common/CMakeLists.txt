@@ -5,7 +5,7 @@
 # the normal-cycle curvature tensor of MSDM and MSDM2 (curvature).
 add_library(meshqa_geometry STATIC geometry.cpp unit_scale.cpp exp_lanes.cpp)
 add_library(meshqa_smoothing STATIC smoothing.cpp)
-add_library(meshqa_curvature STATIC surface_graph.cpp curvature.cpp)
+add_library(meshqa_curvature STATIC surface_graph.cpp curvature.cpp principal_lanes.cpp)
 foreach(lib meshqa_geometry meshqa_smoothing meshqa_curvature)
   target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   meshqa_set_warnings(${lib})
@@ -14,6 +14,8 @@ endforeach()
 target_link_libraries(meshqa_geometry PUBLIC meshqa::core)
 target_link_libraries(meshqa_smoothing PUBLIC meshqa_geometry TBB::tbb)
 target_link_libraries(meshqa_curvature PUBLIC meshqa_geometry TBB::tbb)
-# The exponential's vector lanes and its scalar code round alike only without
-# contraction into FMA; its flags differ from the precompiled header's.
-set_source_files_properties(exp_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
+# The vector lanes of the exponential and of the tensor eigenvalues round like their
+# scalar code only without contraction into FMA; their flags differ from the
+# precompiled header's.
+set_source_files_properties(exp_lanes.cpp principal_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off"
+                                                                         SKIP_PRECOMPILE_HEADERS ON)
