@@ -66,41 +66,26 @@ void for_each_vertex(const SurfaceGraph& graph, Progress& progress, Body&& body)
 
 double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
 
-// The tensors of a block of vertices, one array per entry, handed to the vector
-// eigenvalue code together.
-class TensorBlock {
- public:
-  void resize(std::size_t n) {
-    for (auto& entry : entries_) entry.resize(n);
-  }
-  // The sum of T over the disc of a ball, as TensorSum::tensor divides it.
-  void set(std::size_t i, const TensorSum& sum, double area) {
-    entries_[0][i] = sum.xx / area, entries_[1][i] = sum.xy / area, entries_[2][i] = sum.xz / area;
-    entries_[3][i] = sum.yy / area, entries_[4][i] = sum.yz / area, entries_[5][i] = sum.zz / area;
-  }
-  // (|kmin| + |kmax|) / 2 of the first n tensors into out[0, n), 0 where not finite.
-  void mean_absolute(std::size_t n, double* out) const {
-    const SymmetricTensors tensors{entries_[0].data(),
-                                   entries_[1].data(),
-                                   entries_[2].data(),
-                                   entries_[3].data(),
-                                   entries_[4].data(),
-                                   entries_[5].data(),
-                                   n};
-    mean_absolute_principals(tensors, out);
-    for (std::size_t i = 0; i < n; ++i) out[i] = finite_or_zero(out[i]);
-  }
-
- private:
-  std::array<std::vector<double>, 6> entries_;
-};
-
-double disc_area(double radius) { return M_PI * radius * radius; }
-
 }  // namespace
 
+void TensorBlock::resize(std::size_t n) {
+  for (auto& entry : entries_) entry.resize(n);
+}
+
+void TensorBlock::mean_absolute(std::size_t n, double* out) const {
+  const SymmetricTensors tensors{entries_[0].data(),
+                                 entries_[1].data(),
+                                 entries_[2].data(),
+                                 entries_[3].data(),
+                                 entries_[4].data(),
+                                 entries_[5].data(),
+                                 n};
+  mean_absolute_principals(tensors, out);
+  for (std::size_t i = 0; i < n; ++i) out[i] = finite_or_zero(out[i]);
+}
+
 std::array<double, 9> TensorSum::tensor(double radius) const {
-  const double area = disc_area(radius);
+  const double area = TensorBlock::disc_area(radius);
   return {xx / area, xy / area, xz / area, xy / area, yy / area, yz / area, xz / area, yz / area, zz / area};
 }
 
@@ -171,7 +156,7 @@ std::vector<double> mean_absolute_curvature(const SurfaceGraph& graph, double ra
     WalkBuffers walk;
     TensorBlock block;
   };
-  const double area = disc_area(radius);
+  const double area = TensorBlock::disc_area(radius);
   for_each_block<Scratch>(graph, progress, [&](std::size_t begin, std::size_t end, Scratch& s) {
     s.block.resize(end - begin);
     for (std::size_t v = begin; v != end; ++v)
@@ -201,7 +186,7 @@ std::vector<std::vector<double>> mean_absolute_curvatures(const SurfaceGraph& gr
     std::vector<TensorBlock> blocks;  // one per radius
   };
   std::vector<double> areas(radii.size());
-  for (std::size_t k = 0; k < radii.size(); ++k) areas[k] = disc_area(radii[k]);
+  for (std::size_t k = 0; k < radii.size(); ++k) areas[k] = TensorBlock::disc_area(radii[k]);
   auto walk = [&](std::uint32_t v, Scratch& s) {
     s.sums.assign(radii.size(), TensorSum{});
     // An edge belongs to balls from_ball.. and is clipped by those before to_ball;

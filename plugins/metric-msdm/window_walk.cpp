@@ -280,18 +280,22 @@ std::pair<std::vector<double>, std::vector<double>> mean_absolute_curvature_of_b
     std::pair<std::vector<double>, std::vector<double>> out{std::vector<double>(n), std::vector<double>(n)};
     struct Scratch {
       WindowWalker::Buffers a, b;
+      TensorBlock tensors_a, tensors_b;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
     WorkCounter counter(progress, n);
+    const double area = TensorBlock::disc_area(radius);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
       Scratch& local = scratch.local();
+      local.tensors_a.resize(r.size()), local.tensors_b.resize(r.size());
       for (std::size_t v = r.begin(); v != r.end(); ++v) {
         const auto centre = static_cast<std::uint32_t>(v);
         LaneWalk walk_a = start(a, local.a, centre, radius), walk_b = start(b, local.b, centre, radius);
         walk_two_tensors(walk_a, walk_b);
-        out.first[v] = mean_absolute_curvature_of(walk_a.sum.tensor(radius));
-        out.second[v] = mean_absolute_curvature_of(walk_b.sum.tensor(radius));
+        local.tensors_a.set(v - r.begin(), walk_a.sum, area), local.tensors_b.set(v - r.begin(), walk_b.sum, area);
       }
+      local.tensors_a.mean_absolute(r.size(), out.first.data() + r.begin());
+      local.tensors_b.mean_absolute(r.size(), out.second.data() + r.begin());
       counter.add(r.size());
     });
     return out;
