@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometric_distance.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <tbb/blocked_range.h>
@@ -17,6 +16,7 @@
 #include <random>
 #include <string>
 
+#include "face_triangles.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
@@ -38,9 +38,7 @@ namespace {
 // the distance is the same. Each primitive keeps its triangle: a query reads it
 // from the tree's own array instead of through the mesh's halfedges (a tenth of
 // the time, for 72 bytes per face).
-using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, PlainPointMap, CGAL::Tag_true /* one mesh */,
-                                                           CGAL::Tag_true /* cached triangle */>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<PlainKernel, Primitive>>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<PlainKernel, FaceTriangle>>;
 
 // Face samples are measured in chunks of this size: small enough to bound memory
 // on huge meshes, large enough to keep every core busy.
@@ -484,7 +482,8 @@ DistanceStats symmetric_stats(const Direction& a, const Direction& b) {
 // (nearest_first.h) and need no k-d tree for a hint: building one took as long as
 // the tree itself and saved nothing.
 void prepare(Tree& tree, const Mesh& mesh) {
-  tree.insert(faces(mesh).first, faces(mesh).second, mesh, PlainPointMap{&mesh});
+  for (const FaceTriangle& primitive : face_triangles(mesh, {mesh.faces().begin(), mesh.faces().end()}))
+    tree.insert(primitive);
   tree.build();
   tree.do_not_accelerate_distance_queries();
 }

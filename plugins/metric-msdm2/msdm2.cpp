@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "msdm2.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/property_map.h>
@@ -20,6 +19,7 @@
 
 #include "curvature.h"
 #include "exp_lanes.h"
+#include "face_triangles.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
@@ -42,12 +42,9 @@ using MatchKernel = PlainKernel;
 using MatchPoint = PlainPoint;
 using MatchVector = MatchKernel::Vector_3;
 
-// The triangles are cached in the primitives (CacheDatum): bounding boxes and
-// distance tests then read them instead of walking halfedges, at 72 bytes more per
-// face (180 MB at 2.5M faces).
-using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, PlainPointMap, CGAL::Tag_true /* one mesh */,
-                                                           CGAL::Tag_true /* cache the triangle */>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<MatchKernel, Primitive>>;
+// The primitives hold their triangles: bounding boxes and distance tests read them
+// instead of walking halfedges, at 72 bytes more per face (180 MB at 2.5M faces).
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<MatchKernel, FaceTriangle>>;
 
 // MEPP2's constants (FEVV/Filters/CGAL/Surface_mesh/msdm2.h).
 constexpr double kFirstCurvatureRadius = 0.002;  // × maxdim, scale 0
@@ -113,12 +110,9 @@ std::vector<Face> faces_in_space_order(const Mesh& mesh) {
 // search's start decide which tied face comes back. The geometric rule does not
 // depend on either, and its searches start from the previous answer instead.
 void build_tree(Tree& tree, const Mesh& mesh, Msdm2Ties ties) {
-  if (ties == Msdm2Ties::Mepp2) {
-    tree.insert(faces(mesh).first, faces(mesh).second, mesh, PlainPointMap{&mesh});
-  } else {
-    const std::vector<Face> sorted = faces_in_space_order(mesh);
-    tree.insert(sorted.begin(), sorted.end(), mesh, PlainPointMap{&mesh});
-  }
+  const std::vector<Face> order = ties == Msdm2Ties::Mepp2 ? std::vector<Face>(mesh.faces().begin(), mesh.faces().end())
+                                                           : faces_in_space_order(mesh);
+  for (const FaceTriangle& primitive : face_triangles(mesh, order)) tree.insert(primitive);
   // Built now: otherwise lazily by the first query, behind a lock.
   tree.build();
   if (ties == Msdm2Ties::Mepp2) tree.accelerate_distance_queries();
