@@ -407,6 +407,37 @@ TEST(Msdm2, IdenticalMeshesGiveZero) {
   }
 }
 
+// A sphere of radius 1 and one of radius 1/2 outside it, touching it at a vertex that
+// both have: two vertices at one point, with different curvatures.
+Mesh touching_spheres() {
+  const Mesh big = test::sphere(3, 1.0), small = test::sphere(3, 0.5);
+  const Point touch = big.point(Vertex(0));
+  const Point far = small.point(Vertex(3));  // antipodal to vertex 0 on a sphere
+  Mesh mesh = big;
+  std::vector<Vertex> added;
+  for (Vertex v : small.vertices()) {
+    const Point& q = small.point(v);
+    added.push_back(mesh.add_vertex(
+        v == Vertex(3) ? touch
+                       : Point(q.x() - far.x() + touch.x(), q.y() - far.y() + touch.y(), q.z() - far.z() + touch.z())));
+  }
+  for (Face f : small.faces()) {
+    std::vector<Vertex> corners;
+    for (Vertex v : small.vertices_around_face(small.halfedge(f))) corners.push_back(added[v.idx()]);
+    mesh.add_face(corners);
+  }
+  return mesh;
+}
+
+TEST(Msdm2, CoincidentVerticesReadTheirOwnCurvature) {
+  const Mesh mesh = touching_spheres();
+  ASSERT_EQ(mesh.point(Vertex(0)),
+            mesh.point(Vertex(static_cast<std::uint32_t>(test::sphere(3).number_of_vertices() + 3))));
+  for (Msdm2Direction d :
+       {Msdm2Direction::DistortedToReference, Msdm2Direction::ReferenceToDistorted, Msdm2Direction::Symmetric})
+    EXPECT_EQ(msdm2(mesh, mesh, d), 0.0);
+}
+
 TEST(Msdm2, GrowsWithSmoothingStrength) {
   for (const char* name : {"bunny2503.off", "armadillo.off"}) {
     const Mesh reference = test::data_mesh(name);

@@ -129,16 +129,33 @@ void check_numbering(const Mesh& mesh, std::size_t count) {
 
 }  // namespace
 
-std::vector<std::uint32_t> morton_vertex_order(const Mesh& mesh) {
+std::vector<std::uint64_t> morton_keys(const Mesh& mesh) {
   const MortonGrid grid(mesh);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-  keyed.reserve(mesh.number_of_vertices());
-  for (Vertex v : mesh.vertices()) keyed.push_back({grid.key(mesh.point(v)), static_cast<std::uint32_t>(keyed.size())});
-  std::sort(keyed.begin(), keyed.end());  // ties by index: deterministic
-  std::vector<std::uint32_t> order(keyed.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = keyed[i].second;
+  std::vector<std::uint64_t> keys;
+  keys.reserve(mesh.number_of_vertices());
+  for (Vertex v : mesh.vertices()) keys.push_back(grid.key(mesh.point(v)));
+  return keys;
+}
+
+// A least-significant-digit radix sort of the 63 key bits, eight bits a pass, stable
+// at every pass: ties keep the order of the indices. A comparison sort of (key,
+// index) pairs took several times as long.
+std::vector<std::uint32_t> order_by_key(const std::vector<std::uint64_t>& keys) {
+  const std::size_t n = keys.size();
+  std::vector<std::uint32_t> order(n), next(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  for (int shift = 0; shift < 64; shift += 8) {
+    std::size_t start[257] = {};
+    for (std::uint32_t i : order) ++start[((keys[i] >> shift) & 0xff) + 1];
+    if (start[1] == n) continue;  // every key has this digit zero: the order stands
+    for (int d = 0; d < 256; ++d) start[d + 1] += start[d];
+    for (std::uint32_t i : order) next[start[(keys[i] >> shift) & 0xff]++] = i;
+    order.swap(next);
+  }
   return order;
 }
+
+std::vector<std::uint32_t> morton_vertex_order(const Mesh& mesh) { return order_by_key(morton_keys(mesh)); }
 
 SurfaceGraph make_surface_graph(const Mesh& mesh) { return build_graph(mesh, morton_vertex_order(mesh)); }
 

@@ -67,8 +67,14 @@ class MortonGrid {
   double scale_ = 0;
 };
 
+// The Morton code of each vertex's cell in the MortonGrid of the mesh, by dense index.
+std::vector<std::uint64_t> morton_keys(const Mesh& mesh);
+
+// The indices 0 .. n−1 by ascending key, equal keys by ascending index.
+std::vector<std::uint32_t> order_by_key(const std::vector<std::uint64_t>& keys);
+
 // Dense vertex indices in the order of the Morton curve of their positions (the
-// numbering make_surface_graph gives the graph).
+// numbering make_surface_graph gives the graph): order_by_key(morton_keys(mesh)).
 std::vector<std::uint32_t> morton_vertex_order(const Mesh& mesh);
 
 // Whether some vertex lists a neighbour twice (two edges between the same pair of

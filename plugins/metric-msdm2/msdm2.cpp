@@ -88,20 +88,30 @@ std::array<double, 3> corner_weights(const Point& p, const Point& x1, const Poin
   return {a1 / sum, a2 / sum, a3 / sum};
 }
 
+// The target's vertices along the Morton curve: their cells' codes and their order.
+struct SpaceOrder {
+  explicit SpaceOrder(const Mesh& mesh) : keys(morton_keys(mesh)), order(order_by_key(keys)) {}
+  std::vector<std::uint64_t> keys;   // by dense index
+  std::vector<std::uint32_t> order;  // dense indices
+};
+
 // Faces along the Morton curve of their first corner: the tree builds and answers
 // faster from spatially sorted faces.
-std::vector<Face> faces_in_space_order(const Mesh& mesh) {
-  const std::vector<std::uint32_t> order = morton_vertex_order(mesh);
+std::vector<Face> faces_in_space_order(const Mesh& mesh, const SpaceOrder& space,
+                                       const std::vector<std::uint32_t>& dense) {
+  const std::vector<std::uint32_t>& order = space.order;
   std::vector<std::uint32_t> rank(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
-  const std::vector<std::uint32_t> dense = dense_vertex_index(mesh);
-  std::vector<std::pair<std::uint32_t, Face>> keyed;
-  keyed.reserve(mesh.number_of_faces());
-  for (Face f : mesh.faces()) keyed.push_back({rank[dense[mesh.target(mesh.halfedge(f)).idx()]], f});
-  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<Face> out;
-  out.reserve(keyed.size());
-  for (const auto& k : keyed) out.push_back(k.second);
+  // A counting sort by that rank: stable, so faces of one corner keep the mesh's order.
+  std::vector<std::uint32_t> key;
+  key.reserve(mesh.number_of_faces());
+  for (Face f : mesh.faces()) key.push_back(rank[dense[mesh.target(mesh.halfedge(f)).idx()]]);
+  std::vector<std::size_t> start(order.size() + 1, 0);
+  for (std::uint32_t k : key) ++start[k + 1];
+  for (std::size_t i = 0; i < order.size(); ++i) start[i + 1] += start[i];
+  std::vector<Face> out(key.size());
+  std::size_t i = 0;
+  for (Face f : mesh.faces()) out[start[key[i++]]++] = f;
   return out;
 }
 
@@ -109,9 +119,10 @@ std::vector<Face> faces_in_space_order(const Mesh& mesh) {
 // from the nearest first corner of a face (a k-d tree): the tree's shape and the
 // search's start decide which tied face comes back. The geometric rule does not
 // depend on either, and its searches start from the previous answer instead.
-void build_tree(Tree& tree, const Mesh& mesh, Msdm2Ties ties) {
+void build_tree(Tree& tree, const Mesh& mesh, Msdm2Ties ties, const SpaceOrder* space,
+                const std::vector<std::uint32_t>& dense) {
   const std::vector<Face> order = ties == Msdm2Ties::Mepp2 ? std::vector<Face>(mesh.faces().begin(), mesh.faces().end())
-                                                           : faces_in_space_order(mesh);
+                                                           : faces_in_space_order(mesh, *space, dense);
   for (const FaceTriangle& primitive : face_triangles(mesh, order)) tree.insert(primitive);
   // Built now: otherwise lazily by the first query, behind a lock.
   tree.build();
@@ -139,9 +150,10 @@ std::array<double, 3> barycentric(const MatchPoint& q, const MatchPoint& a, cons
 // vertex split in two) takes the one with its own index, else the lowest.
 class FacePicker {
  public:
-  FacePicker(const Mesh& target, const std::vector<std::uint32_t>& target_dense, bool geometric)
-      : mesh_(target), dense_(target_dense), geometric_(geometric) {
-    if (geometric) find_coincident_vertices();
+  // Without a space order (MEPP2's ties) it returns the face found.
+  FacePicker(const Mesh& target, const std::vector<std::uint32_t>& target_dense, const SpaceOrder* space)
+      : mesh_(target), dense_(target_dense), geometric_(space != nullptr) {
+    if (space) find_coincident_vertices(*space);
   }
 
   Face pick(const MatchPoint& p, const MatchPoint& q, Face found, std::uint32_t walked_index) const {
@@ -218,22 +230,35 @@ class FacePicker {
     return found;
   }
 
-  void find_coincident_vertices() {
-    std::vector<Vertex> sorted(mesh_.vertices().begin(), mesh_.vertices().end());
-    auto less = [&](Vertex a, Vertex b) {
-      const Point &p = mesh_.point(a), &q = mesh_.point(b);
-      return std::make_tuple(p.x(), p.y(), p.z(), a.idx()) < std::make_tuple(q.x(), q.y(), q.z(), b.idx());
-    };
-    std::sort(sorted.begin(), sorted.end(), less);
-    for (std::size_t i = 0; i < sorted.size();) {
+  // Coincident points share a Morton cell: each run of equal codes (nearly always one
+  // vertex) is split into its groups of equal points.
+  void find_coincident_vertices(const SpaceOrder& space) {
+    const std::vector<Vertex> handles(mesh_.vertices().begin(), mesh_.vertices().end());
+    const std::vector<std::uint32_t>& order = space.order;
+    std::vector<Vertex> run;
+    for (std::size_t i = 0; i < order.size();) {
       std::size_t j = i + 1;
-      while (j < sorted.size() && mesh_.point(sorted[j]) == mesh_.point(sorted[i])) ++j;
+      while (j < order.size() && space.keys[order[j]] == space.keys[order[i]]) ++j;
       if (j - i > 1) {
-        groups_.emplace_back(sorted.begin() + static_cast<std::ptrdiff_t>(i),
-                             sorted.begin() + static_cast<std::ptrdiff_t>(j));
-        for (std::size_t k = i; k < j; ++k) coincident_[dense_[sorted[k].idx()]] = groups_.size() - 1;
+        run.clear();
+        for (std::size_t k = i; k < j; ++k) run.push_back(handles[order[k]]);  // ascending index
+        group_equal_points(run);
       }
       i = j;
+    }
+  }
+
+  void group_equal_points(std::vector<Vertex>& run) {
+    while (!run.empty()) {
+      const Point first = mesh_.point(run.front());
+      std::vector<Vertex> group;
+      std::vector<Vertex> rest;
+      for (Vertex v : run) (mesh_.point(v) == first ? group : rest).push_back(v);
+      if (group.size() > 1) {
+        for (Vertex v : group) coincident_[dense_[v.idx()]] = groups_.size();
+        groups_.push_back(std::move(group));
+      }
+      run.swap(rest);
     }
   }
 
@@ -248,11 +273,14 @@ class FacePicker {
 // its search tree and the tie rule's face picker.
 struct MatchTarget {
   MatchTarget(const Mesh& mesh, Msdm2Ties ties)
-      : dense(dense_vertex_index(mesh)), picker(mesh, dense, ties == Msdm2Ties::Geometric) {
-    build_tree(tree, mesh, ties);
+      : dense(dense_vertex_index(mesh)),
+        space(ties == Msdm2Ties::Geometric ? std::make_unique<SpaceOrder>(mesh) : nullptr),
+        picker(mesh, dense, space.get()) {
+    build_tree(tree, mesh, ties, space.get(), dense);
   }
   Tree tree;
   std::vector<std::uint32_t> dense;
+  std::unique_ptr<SpaceOrder> space;  // the geometric rule's
   FacePicker picker;
 };
 
