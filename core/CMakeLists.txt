@@ -17,6 +17,7 @@ add_library(meshqa_core SHARED
   src/io_stl.cpp
   src/io_repair.cpp
   src/io_soup.cpp
+  src/io_triangle.cpp
   src/io_write.cpp
   src/mesh_check.cpp
   src/metadata.cpp

@@ -23,7 +23,8 @@ endfunction()
 
 # Core: I/O, checks, parameters, results.
 meshqa_add_test_executable(test_core
-  SOURCES test_io.cpp test_mesh_check.cpp test_parameters.cpp test_result.cpp test_binding.cpp test_progress.cpp
+  SOURCES test_io.cpp test_mesh_build.cpp test_mesh_check.cpp test_parameters.cpp test_result.cpp test_binding.cpp
+    test_progress.cpp
     test_evaluation.cpp test_meshes.cpp
   LIBRARIES meshqa::core GTest::gtest_main
   LABELS host)

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "meshqa/io.h"
+#include "meshqa/mesh.h"
 
 namespace meshqa::detail {
 
@@ -100,6 +101,11 @@ PolygonSoup read_stl(std::string_view data, const std::filesystem::path& file);
 // Checks what every soup must satisfy whatever its source: consistent offsets,
 // finite coordinates, indices in range. Messages count vertices and faces from 0.
 void check_soup(const PolygonSoup& soup, const std::filesystem::path& file);
+
+// Adds the triangle abc as CGAL::Euler::add_face(std::vector{a, b, c}, m) does, with
+// the same result and the same connectivity, without its allocations; null_face()
+// where it would refuse the face.
+Face add_triangle(Mesh& m, Vertex a, Vertex b, Vertex c);
 
 // Finds a vertex whose faces do not form one fan: the circulation around it misses
 // some of its faces or passes more than one stretch of boundary. Returns the number
