@@ -55,9 +55,6 @@ namespace {
 
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-bool is_space(char c) { return c == '\n' || is_blank(c); }
-
 char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
 // Strips one leading '+', which from_chars does not take.
@@ -238,59 +235,6 @@ bool parse_integer(std::string_view token, std::int64_t& value) {
   return begin != end && ptr == end && ec == std::errc();
 }
 
-Tokenizer::Tokenizer(std::string_view text, bool hash_comments, std::size_t first_line)
-    : pos_(text.data()),
-      end_(text.data() + text.size()),
-      hash_comments_(hash_comments),
-      line_(first_line),
-      token_line_(first_line) {}
-
-void Tokenizer::skip_blanks(bool cross_lines) {
-  while (pos_ != end_) {
-    const char c = *pos_;
-    if (c == '\n') {
-      if (!cross_lines) return;
-      ++line_;
-      ++pos_;
-    } else if (is_blank(c)) {
-      ++pos_;
-    } else if (c == '#' && hash_comments_) {
-      while (pos_ != end_ && *pos_ != '\n') ++pos_;
-    } else {
-      return;
-    }
-  }
-}
-
-std::string_view Tokenizer::take_token() {
-  const char* start = pos_;
-  while (pos_ != end_ && !is_space(*pos_) && !(hash_comments_ && *pos_ == '#')) ++pos_;
-  token_line_ = line_;
-  return {start, static_cast<std::size_t>(pos_ - start)};
-}
-
-std::string_view Tokenizer::next() {
-  skip_blanks(true);
-  token_line_ = line_;
-  if (pos_ == end_) return {};
-  return take_token();
-}
-
-std::string_view Tokenizer::next_on_line() {
-  skip_blanks(false);
-  token_line_ = line_;
-  if (pos_ == end_ || *pos_ == '\n') return {};
-  return take_token();
-}
-
-void Tokenizer::skip_line() {
-  while (pos_ != end_ && *pos_ != '\n') ++pos_;
-  if (pos_ != end_) {
-    ++pos_;
-    ++line_;
-  }
-}
-
 bool Tokenizer::at_end() {
   skip_blanks(true);
   return pos_ == end_;
@@ -308,20 +252,6 @@ std::int64_t to_integer(std::string_view token, std::size_t line, const fs::path
   if (!parse_integer(token, value))
     fail(file, "line " + std::to_string(line) + ": expected an integer, got " + quote(token));
   return value;
-}
-
-bool next_double(Tokenizer& tokens, const fs::path& file, double& value) {
-  const std::string_view token = tokens.next();
-  if (token.empty()) return false;
-  value = to_double(token, tokens.line(), file);
-  return true;
-}
-
-bool next_integer(Tokenizer& tokens, const fs::path& file, std::int64_t& value) {
-  const std::string_view token = tokens.next();
-  if (token.empty()) return false;
-  value = to_integer(token, tokens.line(), file);
-  return true;
 }
 
 }  // namespace detail

@@ -53,20 +53,45 @@ std::string quote(std::string_view token);
 bool parse_double(std::string_view token, double& value);
 bool parse_integer(std::string_view token, std::int64_t& value);
 
+inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+inline bool is_space(char c) { return c == '\n' || is_blank(c); }
+
 // Splits text into whitespace-separated tokens, counting lines. With comments on,
 // '#' starts a comment that runs to the end of the line. Never reads past the end
-// of the buffer; an exhausted tokenizer returns empty tokens.
+// of the buffer; an exhausted tokenizer returns empty tokens. Inline: the readers
+// take a token per number, hundreds of thousands per mesh.
 class Tokenizer {
  public:
   // first_line numbers the first line of text, for text that starts inside a file.
-  Tokenizer(std::string_view text, bool hash_comments, std::size_t first_line = 1);
+  Tokenizer(std::string_view text, bool hash_comments, std::size_t first_line = 1)
+      : pos_(text.data()),
+        end_(text.data() + text.size()),
+        hash_comments_(hash_comments),
+        line_(first_line),
+        token_line_(first_line) {}
 
   // The next token, crossing line ends; empty at the end of the text.
-  std::string_view next();
+  std::string_view next() {
+    skip_blanks(true);
+    token_line_ = line_;
+    if (pos_ == end_) return {};
+    return take_token();
+  }
   // The next token on the current line; empty if the line has no more.
-  std::string_view next_on_line();
+  std::string_view next_on_line() {
+    skip_blanks(false);
+    token_line_ = line_;
+    if (pos_ == end_ || *pos_ == '\n') return {};
+    return take_token();
+  }
   // Drops what is left of the current line, including its line end.
-  void skip_line();
+  void skip_line() {
+    while (pos_ != end_ && *pos_ != '\n') ++pos_;
+    if (pos_ != end_) {
+      ++pos_;
+      ++line_;
+    }
+  }
   // True when no token is left.
   bool at_end();
   // 1-based line of the last token returned (or of the current position).
@@ -74,8 +99,28 @@ class Tokenizer {
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - pos_); }
 
  private:
-  void skip_blanks(bool cross_lines);
-  std::string_view take_token();
+  void skip_blanks(bool cross_lines) {
+    while (pos_ != end_) {
+      const char c = *pos_;
+      if (c == '\n') {
+        if (!cross_lines) return;
+        ++line_;
+        ++pos_;
+      } else if (is_blank(c)) {
+        ++pos_;
+      } else if (c == '#' && hash_comments_) {
+        while (pos_ != end_ && *pos_ != '\n') ++pos_;
+      } else {
+        return;
+      }
+    }
+  }
+  std::string_view take_token() {
+    const char* start = pos_;
+    while (pos_ != end_ && !is_space(*pos_) && !(hash_comments_ && *pos_ == '#')) ++pos_;
+    token_line_ = line_;
+    return {start, static_cast<std::size_t>(pos_ - start)};
+  }
 
   const char* pos_;
   const char* end_;
@@ -84,13 +129,36 @@ class Tokenizer {
   std::size_t token_line_;
 };
 
+double to_double(std::string_view token, std::size_t line, const std::filesystem::path& file);
+std::int64_t to_integer(std::string_view token, std::size_t line, const std::filesystem::path& file);
+
 // The tokenizer's next token as a number; false when the text has ended (the
 // caller knows what was missing). A token that is not a number throws, naming the
 // line.
-bool next_double(Tokenizer& tokens, const std::filesystem::path& file, double& value);
-bool next_integer(Tokenizer& tokens, const std::filesystem::path& file, std::int64_t& value);
-double to_double(std::string_view token, std::size_t line, const std::filesystem::path& file);
-std::int64_t to_integer(std::string_view token, std::size_t line, const std::filesystem::path& file);
+inline bool next_double(Tokenizer& tokens, const std::filesystem::path& file, double& value) {
+  const std::string_view token = tokens.next();
+  if (token.empty()) return false;
+  value = to_double(token, tokens.line(), file);
+  return true;
+}
+
+inline bool next_integer(Tokenizer& tokens, const std::filesystem::path& file, std::int64_t& value) {
+  const std::string_view token = tokens.next();
+  if (token.empty()) return false;
+  // Plain digits, as indices are written, without a call to from_chars; anything
+  // else (a sign, a long or malformed token) goes through to_integer.
+  if (token.size() <= 18) {
+    std::int64_t digits = 0;
+    std::size_t i = 0;
+    for (; i < token.size() && token[i] >= '0' && token[i] <= '9'; ++i) digits = digits * 10 + (token[i] - '0');
+    if (i == token.size()) {
+      value = digits;
+      return true;
+    }
+  }
+  value = to_integer(token, tokens.line(), file);
+  return true;
+}
 
 // Readers, each over the whole file content.
 PolygonSoup read_off(std::string_view data, const std::filesystem::path& file);
