@@ -117,7 +117,7 @@ __attribute__((target("avx2"))) void exp_avx2(const double* x, double* y, std::s
   exp_sse2(x + i, y + i, n - i);
 }
 
-// The same on eight lanes, then the AVX2 code for the rest.
+// The same on eight lanes.
 MESHQA_AVX512_WARNINGS_OFF
 __attribute__((target("avx512f"))) __m512d power_of_two_avx512(__m512d m) {
   const __m512d biased = _mm512_add_pd(m, _mm512_set1_pd(kShifter + 1023));
@@ -141,10 +141,15 @@ __attribute__((target("avx512f"))) inline __m512d exp_lane8(__m512d v) {
   return _mm512_mask_mov_pd(e, _mm512_cmp_pd_mask(v, v, _CMP_UNORD_Q), v);
 }
 
+// The last one to seven values in masked lanes (the others compute e^0, unread):
+// the windows' arrays are short, and their tails through the AVX2, SSE2 and scalar
+// code took a third as long as the whole groups.
 __attribute__((target("avx512f"))) void exp_avx512(const double* x, double* y, std::size_t n) {
   std::size_t i = 0;
   for (; i + 8 <= n; i += 8) _mm512_storeu_pd(y + i, exp_lane8(_mm512_loadu_pd(x + i)));
-  exp_avx2(x + i, y + i, n - i);
+  if (i == n) return;
+  const auto tail = static_cast<__mmask8>((1u << (n - i)) - 1);
+  _mm512_mask_storeu_pd(y + i, tail, exp_lane8(_mm512_maskz_loadu_pd(tail, x + i)));
 }
 
 // gaussian_weight_exponents and the exponential in one pass over eight lanes.
