@@ -235,11 +235,6 @@ bool parse_integer(std::string_view token, std::int64_t& value) {
   return begin != end && ptr == end && ec == std::errc();
 }
 
-bool Tokenizer::at_end() {
-  skip_blanks(true);
-  return pos_ == end_;
-}
-
 double to_double(std::string_view token, std::size_t line, const fs::path& file) {
   double value = 0;
   if (!parse_double(token, value))

@@ -93,7 +93,10 @@ class Tokenizer {
     }
   }
   // True when no token is left.
-  bool at_end();
+  bool at_end() {
+    skip_blanks(true);
+    return pos_ == end_;
+  }
   // 1-based line of the last token returned (or of the current position).
   std::size_t line() const { return token_line_; }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - pos_); }

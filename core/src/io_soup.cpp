@@ -114,10 +114,9 @@ Built try_build(const PolygonSoup& soup, double& check_seconds) {
 
   std::vector<Vertex> corners;
   for (std::size_t f = 0; f < faces; ++f) {
-    const std::uint32_t* begin = soup.indices.data() + soup.face_offsets[f];
-    const std::uint32_t* end = soup.indices.data() + soup.face_offsets[f + 1];
     corners.clear();
-    for (const std::uint32_t* i = begin; i != end; ++i) corners.push_back(Vertex(*i));
+    for (std::uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
+      corners.push_back(Vertex(soup.indices[i]));
     const bool added = corners.size() == 3
                            ? detail::add_triangle(mesh, corners[0], corners[1], corners[2]) != Mesh::null_face()
                            : mesh.add_face(corners) != Mesh::null_face();

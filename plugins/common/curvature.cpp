@@ -85,12 +85,8 @@ void TensorBlock::mean_absolute(std::size_t n, double* out) const {
 }
 
 std::array<double, 9> TensorSum::tensor(double radius) const {
-  const double area = TensorBlock::disc_area(radius);
+  const double area = TensorSum::disc_area(radius);
   return {xx / area, xy / area, xz / area, xy / area, yy / area, yz / area, xz / area, yz / area, zz / area};
-}
-
-double mean_absolute_curvature_of(const std::array<double, 9>& t) {
-  return finite_or_zero(mean_absolute_principal(t[0], t[1], t[2], t[4], t[5], t[8]));
 }
 
 namespace {
@@ -156,7 +152,7 @@ std::vector<double> mean_absolute_curvature(const SurfaceGraph& graph, double ra
     WalkBuffers walk;
     TensorBlock block;
   };
-  const double area = TensorBlock::disc_area(radius);
+  const double area = TensorSum::disc_area(radius);
   for_each_block<Scratch>(graph, progress, [&](std::size_t begin, std::size_t end, Scratch& s) {
     s.block.resize(end - begin);
     for (std::size_t v = begin; v != end; ++v)
@@ -186,7 +182,7 @@ std::vector<std::vector<double>> mean_absolute_curvatures(const SurfaceGraph& gr
     std::vector<TensorBlock> blocks;  // one per radius
   };
   std::vector<double> areas(radii.size());
-  for (std::size_t k = 0; k < radii.size(); ++k) areas[k] = TensorBlock::disc_area(radii[k]);
+  for (std::size_t k = 0; k < radii.size(); ++k) areas[k] = TensorSum::disc_area(radii[k]);
   auto walk = [&](std::uint32_t v, Scratch& s) {
     s.sums.assign(radii.size(), TensorSum{});
     // An edge belongs to balls from_ball.. and is clipped by those before to_ball;

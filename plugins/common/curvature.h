@@ -59,13 +59,13 @@ struct TensorSum {
   }
   // The tensor of a ball of `radius`: the sum over the area of its disc.
   std::array<double, 9> tensor(double radius) const;
+  static double disc_area(double radius) { return M_PI * radius * radius; }
 };
 
 // The tensors of a block of vertices, one array per entry, whose (|kmin| + |kmax|) / 2
 // the vector eigenvalue code computes together (principal_lanes.h).
 class TensorBlock {
  public:
-  static double disc_area(double radius) { return M_PI * radius * radius; }
   // Room for n tensors.
   void resize(std::size_t n);
   // Tensor i: a ball's sum over the area of its disc, as TensorSum::tensor divides it.
@@ -73,17 +73,12 @@ class TensorBlock {
     entries_[0][i] = sum.xx / area, entries_[1][i] = sum.xy / area, entries_[2][i] = sum.xz / area;
     entries_[3][i] = sum.yy / area, entries_[4][i] = sum.yz / area, entries_[5][i] = sum.zz / area;
   }
-  // (|kmin| + |kmax|) / 2 of tensors 0 .. n−1 into out[0, n), 0 where not finite: the
-  // values of mean_absolute_curvature_of, to the bit.
+  // (|kmin| + |kmax|) / 2 of tensors 0 .. n−1 into out[0, n), 0 where not finite.
   void mean_absolute(std::size_t n, double* out) const;
 
  private:
   std::array<std::vector<double>, 6> entries_;
 };
-
-// (|kmin| + |kmax|) / 2 of a tensor, 0 where that is not finite: one vertex's value
-// of mean_absolute_curvature below.
-double mean_absolute_curvature_of(const std::array<double, 9>& tensor);
 
 // The curvature tensor of one vertex (row-major 3×3), over the ball of `radius`.
 std::array<double, 9> curvature_tensor(const SurfaceGraph& graph, std::uint32_t vertex, double radius, EdgeRule rule,

@@ -284,7 +284,7 @@ std::pair<std::vector<double>, std::vector<double>> mean_absolute_curvature_of_b
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
     WorkCounter counter(progress, n);
-    const double area = TensorBlock::disc_area(radius);
+    const double area = TensorSum::disc_area(radius);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
       Scratch& local = scratch.local();
       local.tensors_a.resize(r.size()), local.tensors_b.resize(r.size());
