@@ -158,9 +158,9 @@ meshqa_add_test_executable(test_results_table
   SOURCES test_results_table.cpp test_heap.cpp
   LIBRARIES meshqa::core GTest::gtest_main)
 
-# Curvature, MSDM and MSDM2.
+# Curvature, MSDM and MSDM2, and the closest-point search MSDM2 matches with.
 meshqa_add_test_executable(test_msdm
-  SOURCES test_msdm.cpp test_meshes.cpp
+  SOURCES test_msdm.cpp test_closest_point_tree.cpp test_meshes.cpp
   LIBRARIES meshqa_curvature meshqa_msdm meshqa_msdm2 meshqa_smoothing GTest::gtest_main)
 
 # Fuzz targets: replayed on their seeds and past findings here, fuzzed for a bounded
