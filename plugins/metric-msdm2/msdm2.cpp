@@ -16,6 +16,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "closest_point_tree.h"
 #include "curvature.h"
 #include "exp_lanes.h"
 #include "face_triangles.h"
@@ -23,7 +24,6 @@
 #include "meshqa/mesh.h"
 #include "meshqa/mesh_check.h"
 #include "meshqa/progress.h"
-#include "nearest_first.h"
 #include "nested_windows.h"
 #include "plain_points.h"
 #include "side_by_side.h"
@@ -94,38 +94,17 @@ struct SpaceOrder {
   std::vector<std::uint32_t> order;  // dense indices
 };
 
-// Faces along the Morton curve of their first corner: the tree builds and answers
-// faster from spatially sorted faces.
-std::vector<Face> faces_in_space_order(const Mesh& mesh, const SpaceOrder& space,
-                                       const std::vector<std::uint32_t>& dense) {
-  const std::vector<std::uint32_t>& order = space.order;
-  std::vector<std::uint32_t> rank(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
-  // A counting sort by that rank: stable, so faces of one corner keep the mesh's order.
-  std::vector<std::uint32_t> key;
-  key.reserve(mesh.number_of_faces());
-  for (Face f : mesh.faces()) key.push_back(rank[dense[mesh.target(mesh.halfedge(f)).idx()]]);
-  std::vector<std::size_t> start(order.size() + 1, 0);
-  for (std::uint32_t k : key) ++start[k + 1];
-  for (std::size_t i = 0; i < order.size(); ++i) start[i + 1] += start[i];
-  std::vector<Face> out(key.size());
-  std::size_t i = 0;
-  for (Face f : mesh.faces()) out[start[key[i++]]++] = f;
-  return out;
-}
-
-// With MEPP2's ties the faces go in MEPP2's order and the search starts, as in MEPP2,
-// from the nearest first corner of a face (a k-d tree): the tree's shape and the
-// search's start decide which tied face comes back. The geometric rule does not
-// depend on either, and its searches start from the previous answer instead.
-void build_tree(Tree& tree, const Mesh& mesh, Msdm2Ties ties, const SpaceOrder* space,
-                const std::vector<std::uint32_t>& dense) {
-  const std::vector<Face> order = ties == Msdm2Ties::Mepp2 ? std::vector<Face>(mesh.faces().begin(), mesh.faces().end())
-                                                           : faces_in_space_order(mesh, *space, dense);
-  for (const FaceTriangle& primitive : face_triangles(mesh, order)) tree.insert(primitive);
+// MEPP2's search: CGAL's AABB tree over the faces in MEPP2's order, searched from the
+// nearest first corner of a face (a k-d tree); the tree's shape and the search's
+// start decide which tied face comes back.
+std::unique_ptr<Tree> mepp2_tree(const Mesh& mesh) {
+  const std::vector<Face> faces(mesh.faces().begin(), mesh.faces().end());
+  auto tree = std::make_unique<Tree>();
+  for (const FaceTriangle& primitive : face_triangles(mesh, faces)) tree->insert(primitive);
   // Built now: otherwise lazily by the first query, behind a lock.
-  tree.build();
-  if (ties == Msdm2Ties::Mepp2) tree.accelerate_distance_queries();
+  tree->build();
+  tree->accelerate_distance_queries();
+  return tree;
 }
 
 // Barycentric coordinates of q (on the plane of abc) in the triangle abc.
@@ -149,10 +128,10 @@ std::array<double, 3> barycentric(const MatchPoint& q, const MatchPoint& a, cons
 // vertex split in two) takes the one with its own index, else the lowest.
 class FacePicker {
  public:
-  // Without a space order (MEPP2's ties) it returns the face found.
-  FacePicker(const Mesh& target, const std::vector<std::uint32_t>& target_dense, const SpaceOrder* space)
-      : mesh_(target), dense_(target_dense), geometric_(space != nullptr) {
-    if (space) find_coincident_vertices(*space);
+  // With MEPP2's ties it returns the face found.
+  FacePicker(const Mesh& target, const std::vector<std::uint32_t>& target_dense, Msdm2Ties ties)
+      : mesh_(target), dense_(target_dense), geometric_(ties == Msdm2Ties::Geometric) {
+    if (geometric_) find_coincident_vertices(SpaceOrder(target));
   }
 
   Face pick(const MatchPoint& p, const MatchPoint& q, Face found, std::uint32_t walked_index) const {
@@ -269,23 +248,24 @@ class FacePicker {
 };
 
 // What the matching needs of the other mesh, made before it, beside the curvature:
-// its search tree and the tie rule's face picker.
+// its search tree and the tie rule's face picker. The geometric rule's answer does
+// not depend on how the search goes, so it takes the faster hierarchy of
+// closest_point_tree.h; MEPP2's ties need CGAL's tree searched as MEPP2 searches it.
 struct MatchTarget {
-  MatchTarget(const Mesh& mesh, Msdm2Ties ties)
-      : dense(dense_vertex_index(mesh)),
-        space(ties == Msdm2Ties::Geometric ? std::make_unique<SpaceOrder>(mesh) : nullptr),
-        picker(mesh, dense, space.get()) {
-    build_tree(tree, mesh, ties, space.get(), dense);
+  MatchTarget(const Mesh& mesh, Msdm2Ties ties) : dense(dense_vertex_index(mesh)), picker(mesh, dense, ties) {
+    if (ties == Msdm2Ties::Mepp2)
+      mepp2 = mepp2_tree(mesh);
+    else
+      tree = std::make_unique<ClosestPointTree>(mesh);
   }
-  Tree tree;
   std::vector<std::uint32_t> dense;
-  std::unique_ptr<SpaceOrder> space;  // the geometric rule's
   FacePicker picker;
+  std::unique_ptr<ClosestPointTree> tree;  // the geometric rule's
+  std::unique_ptr<Tree> mepp2;             // MEPP2's
 };
 
 Matching match_onto(const Mesh& walked, const SurfaceGraph& walked_graph, const Mesh& target,
                     const SurfaceGraph& target_graph, const MatchTarget& prepared, Msdm2Ties ties, Progress& progress) {
-  const Tree& tree = prepared.tree;
   const FacePicker& picker = prepared.picker;
   const std::vector<Vertex> handles(walked.vertices().begin(), walked.vertices().end());
   const std::size_t n = handles.size();
@@ -295,21 +275,23 @@ Matching match_onto(const Mesh& walked, const SurfaceGraph& walked_graph, const 
   m.corner.resize(n);
   m.weight.resize(n);
   WorkCounter counter(progress, n);
-  const bool chained = ties == Msdm2Ties::Geometric;
   // In graph order, so that consecutive queries visit the same parts of the tree;
-  // with the geometric rule each starts from the previous answer (nearest_first.h).
+  // with the geometric rule each starts from the previous answer.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512), [&](const tbb::blocked_range<std::size_t>& r) {
-    Tree::Point_and_primitive_id previous;
+    std::uint32_t previous = ClosestPointTree::kNone;
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const Point& p = walked.point(handles[walked_graph.mesh_index[i]]);
       const MatchPoint query = plain_point(p);
-      if (!chained)
-        previous = tree.closest_point_and_primitive(query);
-      else if (i == r.begin())
-        previous = closest_point_nearest_first(tree, query);
-      else
-        previous = closest_point_nearest_first(tree, query, previous);
-      const auto& [q, found] = previous;
+      MatchPoint q;
+      Face found;
+      if (ties == Msdm2Ties::Mepp2) {
+        std::tie(q, found) = prepared.mepp2->closest_point_and_primitive(query);
+      } else {
+        const ClosestPointTree::Closest closest = prepared.tree->closest(query, previous);
+        previous = closest.triangle;
+        q = closest.point;
+        found = prepared.tree->face(closest.triangle);
+      }
       const Face face = picker.pick(query, q, found, walked_graph.mesh_index[i]);
       const Halfedge h = target.halfedge(face);
       const Vertex c[3] = {target.target(h), target.target(target.next(h)), target.target(target.next(target.next(h)))};
@@ -552,6 +534,18 @@ Curvatures direction_curvatures(const Mesh& walked, const SurfaceGraph& walked_g
   return both_curvatures(walked_graph, target_graph, curvature_radius_factors(scales), max_dimension(walked), progress);
 }
 
+// Both meshes' graphs at once. Meshes of one vertex count share the walked mesh's
+// Morton order, sorted once (the graphs' numbering changes no result of a
+// direction: its pooling goes in the walked graph's order).
+void make_graphs(const Mesh& walked, const Mesh& target, SurfaceGraph& walked_graph, SurfaceGraph& target_graph) {
+  if (walked.number_of_vertices() == target.number_of_vertices()) {
+    std::tie(walked_graph, target_graph) = make_surface_graphs(walked, target);
+    return;
+  }
+  tbb::parallel_invoke([&] { walked_graph = make_surface_graph(walked); },
+                       [&] { target_graph = make_surface_graph(target); });
+}
+
 void check_mesh(const Mesh& mesh, const char* role) {
   const std::string which = role;
   if (mesh.number_of_vertices() == 0 || mesh.number_of_faces() == 0)
@@ -582,8 +576,8 @@ Msdm2Result compute_msdm2(const Mesh& reference, const Mesh& distorted, const Ms
   progress.set_stage("curvature at " + std::to_string(params.scales) + " scales", first.at(0), first.at(0.15));
   tbb::parallel_invoke([&] { prepared.target = std::make_unique<MatchTarget>(target, params.ties); },
                        [&] {
-                         tbb::parallel_invoke([&] { reference_graph = make_surface_graph(reference); },
-                                              [&] { distorted_graph = make_surface_graph(distorted); });
+                         make_graphs(walked, target, forward ? distorted_graph : reference_graph,
+                                     forward ? reference_graph : distorted_graph);
                          prepared.curvatures =
                              direction_curvatures(walked, forward ? distorted_graph : reference_graph,
                                                   forward ? reference_graph : distorted_graph, params.scales, progress);
