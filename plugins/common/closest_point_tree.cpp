@@ -55,17 +55,6 @@ float float_above(double x) {
 // and every exactly tied triangle is met whatever the order of the search.
 double opening_bound(double best) { return best + best * 0x1p-40; }
 
-// The squared distance from q to a box, the axes added in order (as the lanes add them).
-double box_distance(const double* q, const float* lo, const float* hi, int k, int stride) {
-  double d = 0;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double below = double{lo[axis * stride + k]} - q[axis], above = q[axis] - double{hi[axis * stride + k]};
-    const double out = std::max(std::max(below, above), 0.0);
-    d += out * out;
-  }
-  return d;
-}
-
 }  // namespace
 
 struct ClosestPointTree::Box {
@@ -244,10 +233,21 @@ struct ClosestPointTree::ScalarBoxes {
   unsigned operator()(const Node& node, const double* q, double bound, unsigned valid, double* out) const {
     unsigned open = 0;
     for (int k = 0; k < kWidth; ++k) {
-      out[k] = box_distance(q, &node.lo[0][0], &node.hi[0][0], k, kWidth);
+      out[k] = box_distance(node, k, q);
       open |= static_cast<unsigned>(out[k] <= bound) << k;
     }
     return open & valid;
+  }
+
+  // The axes added in order, as the lanes add them.
+  static double box_distance(const Node& node, int k, const double* q) {
+    double d = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double below = double{node.lo[axis][k]} - q[axis], above = q[axis] - double{node.hi[axis][k]};
+      const double out = std::max(std::max(below, above), 0.0);
+      d += out * out;
+    }
+    return d;
   }
 };
 

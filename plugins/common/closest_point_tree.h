@@ -73,8 +73,8 @@ class ClosestPointTree {
   Closest search_in_lanes(const PlainPoint& query, std::uint32_t hint) const;
 
   std::vector<Face> faces_;          // by place: along the Morton curve of their centroids
-  std::vector<Triangle> triangles_;  // by place
-  std::vector<PlainPoint> points_;   // by vertex index (12 bytes a triangle instead of 72)
+  std::vector<Triangle> triangles_;  // by place (12 bytes a triangle, not 72 with its points)
+  std::vector<PlainPoint> points_;   // by vertex index
   std::vector<Node> nodes_;          // the root first
   double origin_[3] = {0, 0, 0};     // what the boxes are measured from
   bool lanes_ = false;

@@ -85,7 +85,7 @@ void TensorBlock::mean_absolute(std::size_t n, double* out) const {
 }
 
 std::array<double, 9> TensorSum::tensor(double radius) const {
-  const double area = TensorSum::disc_area(radius);
+  const double area = disc_area(radius);
   return {xx / area, xy / area, xz / area, xy / area, yy / area, yz / area, xz / area, yz / area, zz / area};
 }
 

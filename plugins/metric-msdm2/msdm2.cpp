@@ -87,13 +87,6 @@ std::array<double, 3> corner_weights(const Point& p, const Point& x1, const Poin
   return {a1 / sum, a2 / sum, a3 / sum};
 }
 
-// The target's vertices along the Morton curve: their cells' codes and their order.
-struct SpaceOrder {
-  explicit SpaceOrder(const Mesh& mesh) : keys(morton_keys(mesh)), order(order_by_key(keys)) {}
-  std::vector<std::uint64_t> keys;   // by dense index
-  std::vector<std::uint32_t> order;  // dense indices
-};
-
 // MEPP2's search: CGAL's AABB tree over the faces in MEPP2's order, searched from the
 // nearest first corner of a face (a k-d tree); the tree's shape and the search's
 // start decide which tied face comes back.
@@ -131,7 +124,7 @@ class FacePicker {
   // With MEPP2's ties it returns the face found.
   FacePicker(const Mesh& target, const std::vector<std::uint32_t>& target_dense, Msdm2Ties ties)
       : mesh_(target), dense_(target_dense), geometric_(ties == Msdm2Ties::Geometric) {
-    if (geometric_) find_coincident_vertices(SpaceOrder(target));
+    if (geometric_) find_coincident_vertices();
   }
 
   Face pick(const MatchPoint& p, const MatchPoint& q, Face found, std::uint32_t walked_index) const {
@@ -210,13 +203,14 @@ class FacePicker {
 
   // Coincident points share a Morton cell: each run of equal codes (nearly always one
   // vertex) is split into its groups of equal points.
-  void find_coincident_vertices(const SpaceOrder& space) {
+  void find_coincident_vertices() {
     const std::vector<Vertex> handles(mesh_.vertices().begin(), mesh_.vertices().end());
-    const std::vector<std::uint32_t>& order = space.order;
+    const std::vector<std::uint64_t> keys = morton_keys(mesh_);  // by dense index
+    const std::vector<std::uint32_t> order = order_by_key(keys);
     std::vector<Vertex> run;
     for (std::size_t i = 0; i < order.size();) {
       std::size_t j = i + 1;
-      while (j < order.size() && space.keys[order[j]] == space.keys[order[i]]) ++j;
+      while (j < order.size() && keys[order[j]] == keys[order[i]]) ++j;
       if (j - i > 1) {
         run.clear();
         for (std::size_t k = i; k < j; ++k) run.push_back(handles[order[k]]);  // ascending index
