@@ -131,11 +131,20 @@ bool needs_registry(const std::string& verb) {
 
 }  // namespace
 
+std::filesystem::path program_file() {
+  std::error_code ec;
+  std::filesystem::path file = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error("cannot find this program's own file (/proc/self/exe): " + ec.message());
+  return file;
+}
+
+std::string program_folder() { return program_file().parent_path().string(); }
+
 int run_verb(const VerbDecl& verb, const std::vector<std::string>& words) {
   std::unique_ptr<PluginRegistry> registry;
   if (needs_registry(verb.name)) {
     registry = std::make_unique<PluginRegistry>();
-    registry->load_default_locations();
+    registry->load_default_locations(program_folder());
   }
   PluginOnLine plugin;
   if (verb.plugin != PluginArgument::None) plugin = plugin_on_line(verb, *registry, words);
@@ -180,7 +189,7 @@ int run_list(PluginRegistry& registry, const Arguments& args) {
                                 {"direction", direction_text(m->info().direction)},
                                 {"citation", m->info().citation},
                                 {"file", registry.source_of(m->info().id)}});
-    out["folders"] = PluginRegistry::default_locations();
+    out["folders"] = PluginRegistry::default_locations(program_folder());
     print(out.dump(2) + "\n");
     return 0;
   }
@@ -191,7 +200,7 @@ int run_list(PluginRegistry& registry, const Arguments& args) {
     rows.push_back({"metric", m->info().id, m->info().version, m->info().name, m->info().citation});
   print(format_table(rows));
   std::string folders = "\nPlugin folders searched, in order:\n";
-  for (const auto& dir : PluginRegistry::default_locations())
+  for (const auto& dir : PluginRegistry::default_locations(program_folder()))
     folders += "  " + dir + (std::filesystem::is_directory(dir) ? "" : "  (absent)") + "\n";
   print(folders);
   return 0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,12 @@ class PluginRegistry;
 }
 
 namespace meshqa::cli {
+
+// This program's own file (from /proc/self/exe), for the plugins beside it and for
+// the child processes of sweeps; throws meshqa::Error where it cannot be found.
+std::filesystem::path program_file();
+// The folder that holds it.
+std::string program_folder();
 
 // Runs one verb on the words after it and returns the process exit code: 0, 1 for
 // a failure, 2 for a usage error (UsageError), 130 when interrupted. Errors are

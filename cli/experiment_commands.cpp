@@ -2,9 +2,6 @@
 // Verbs for experiments over corpora: sweep, merge, correlate, plot.
 #include <unistd.h>
 
-#include <QCoreApplication>
-#include <QDir>
-#include <QFileInfo>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -101,7 +98,7 @@ std::string shell_quoted(const std::string& text) {
 // by the merge, which afterok would never run), and the command that submits both.
 int write_slurm_scripts(const Arguments& args, std::size_t tasks) {
   const std::string out = absolute(*args.value("out")), spec = absolute(args.positionals[0]);
-  const std::string program = absolute((QCoreApplication::applicationFilePath()).toStdString());
+  const std::string program = program_file().string();
   const std::filesystem::path dir = std::filesystem::path(out) / "slurm";
   std::filesystem::create_directories(dir / "logs");
   std::string maps = args.value("maps") ? " --maps " + shell_quoted(absolute(*args.value("maps"))) : "";
@@ -179,7 +176,7 @@ std::function<ElsewhereOutcome(const SweepJob&, const std::vector<std::string>&)
       throw UsageError("--time-limit needs a positive number of seconds, got '" + *text + "'");
   }
   if (const auto text = args.value("max-memory")) limits.memory = parse_size(*text, "max-memory");
-  std::vector<std::string> base = {QCoreApplication::applicationFilePath().toStdString(),
+  std::vector<std::string> base = {program_file().string(),
                                    "sweep",
                                    absolute(args.positionals[0]),
                                    "--cache",
@@ -270,7 +267,7 @@ std::vector<std::string> tables_in(const std::string& input) {
 // naming the shard that should have made it.
 std::vector<ResultRow> missing_from(const std::vector<ResultRow>& merged, const Arguments& args,
                                     PluginRegistry& registry) {
-  registry.load_default_locations();
+  registry.load_default_locations(program_folder());
   const ExperimentSpec spec = read_spec(*args.value("spec"), registry);
   const SweepPlan plan = plan_sweep(spec, registry);
   std::set<std::string> have;
@@ -321,9 +318,9 @@ namespace {
 // The folder that holds the meshqa Python package: build/python in the build tree,
 // the installed dist-packages folder otherwise.
 std::string python_package_root() {
-  const QString bin = QCoreApplication::applicationDirPath();
-  for (const QString& candidate : {bin + "/../python", bin + "/" + MESHQA_BIN_TO_PYTHON_PACKAGES}) {
-    if (QFileInfo::exists(candidate + "/meshqa/__init__.py")) return QDir::cleanPath(candidate).toStdString();
+  const std::filesystem::path bin = program_file().parent_path();
+  for (const std::filesystem::path& candidate : {bin / "../python", bin / MESHQA_BIN_TO_PYTHON_PACKAGES}) {
+    if (std::filesystem::exists(candidate / "meshqa" / "__init__.py")) return candidate.lexically_normal().string();
   }
   throw Error("the meshqa Python module is not installed beside this program; `" + std::string(MESHQA_PYTHON) +
               " -m meshqa." + "...` is what runs plots and correlations (python3-dev and pybind11-dev build it)");

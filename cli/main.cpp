@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // meshqa: mesh filters and quality metrics from the command line.
-#include <QCoreApplication>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -15,7 +14,6 @@
 
 int main(int argc, char** argv) {
   meshqa::prepare_heap();
-  QCoreApplication app(argc, argv);  // for the executable's location (plugin search)
   meshqa::cli::install_signal_handlers();
   std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty()) {
