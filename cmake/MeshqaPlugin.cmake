@@ -6,8 +6,9 @@
 #  - compiles them once (an object library),
 #  - links them into a small program that writes the module's metadata (ids, roles,
 #    parameter declarations, interface and CGAL versions) and runs it,
-#  - and links them with a generated QObject that embeds that metadata into the module,
-# so the host lists the module's plugins from the metadata without loading it.
+#  - and links them with a generated source that embeds that metadata in an ELF section
+#    of the module and exports the one function the host calls (meshqa/plugin_module.h),
+# so the host lists the module's plugins from the metadata without loading it. No Qt.
 #
 # Works inside the meshqa tree and, through find_package(meshqa), outside it. Outside,
 # it builds optimised unless a build type is set, and `cmake --install` puts the module
@@ -36,11 +37,16 @@ function(meshqa_add_plugin name)
     DEPENDS ${name}_describe
     COMMENT "Writing the metadata of plugin module ${name}")
 
+  set(MESHQA_PLUGIN_METADATA "${metadata}")
+  if(MESHQA_PLUGIN_METADATA MATCHES "[\"\\]")
+    message(FATAL_ERROR "meshqa_add_plugin(${name}): the build folder's path may not hold \" or \\")
+  endif()
   configure_file("${_MESHQA_PLUGIN_TEMPLATES}/meshqa_module.cpp.in" "${gen}/${name}_module.cpp" @ONLY)
   add_library(${name} MODULE "${gen}/${name}_module.cpp" "${metadata}")
-  target_include_directories(${name} PRIVATE "${gen}")
-  target_link_libraries(${name} PRIVATE ${name}_code Qt6::Core)
-  set_target_properties(${name} PROPERTIES AUTOMOC ON PREFIX "" AUTOGEN_TARGET_DEPENDS "${metadata}")
+  # The assembler includes the metadata: rebuilt when it changes.
+  set_source_files_properties("${gen}/${name}_module.cpp" PROPERTIES OBJECT_DEPENDS "${metadata}")
+  target_link_libraries(${name} PRIVATE ${name}_code)
+  set_target_properties(${name} PROPERTIES PREFIX "")
 
   if(TARGET meshqa_core)  # inside the meshqa tree
     set_target_properties(${name} PROPERTIES

@@ -1,6 +1,6 @@
 # meshqa_core: the mesh type, I/O, checks, parameters, progress, results, plugin
-# interfaces and registry. Depends on CGAL and QtCore only (QtCore for
-# QPluginLoader); never on QtGui, QtWidgets or OpenGL.
+# interfaces and registry. Depends on CGAL, TBB and nettle (SHA-256), not on Qt: a
+# process that runs metrics loads no Qt library (see plugin_module.h).
 include(GenerateExportHeader)
 
 add_library(meshqa_core SHARED
@@ -28,6 +28,7 @@ add_library(meshqa_core SHARED
   src/sweep.cpp
   src/plugin.cpp
   src/registry.cpp
+  src/elf_section.cpp
 )
 add_library(meshqa::core ALIAS meshqa_core)
 set_target_properties(meshqa_core PROPERTIES
@@ -43,10 +44,9 @@ target_include_directories(meshqa_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(meshqa_core
-  PUBLIC meshqa_cgal Qt6::Core TBB::tbb
-  PRIVATE nlohmann_json::nlohmann_json)
-# Qt's `emit` macro breaks TBB's headers, which CGAL includes; core uses no signals.
-target_compile_definitions(meshqa_core PRIVATE QT_NO_KEYWORDS
+  PUBLIC meshqa_cgal TBB::tbb
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::NETTLE ${CMAKE_DL_LIBS})
+target_compile_definitions(meshqa_core PRIVATE
   MESHQA_VERSION="${PROJECT_VERSION}"
   MESHQA_PLUGIN_RELDIR="${MESHQA_PLUGIN_RELDIR}"
   MESHQA_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${MESHQA_PLUGIN_INSTALL_DIR}"
@@ -57,7 +57,7 @@ if(MESHQA_PCH)
   target_precompile_headers(meshqa_core PRIVATE src/pch_core.h)
   # A light PCH (kernel + Surface_mesh) that plugins, the CLI and tests reuse.
   add_library(meshqa_pch OBJECT src/pch_host.cpp)
-  target_link_libraries(meshqa_pch PRIVATE meshqa_cgal Qt6::Core TBB::tbb)
+  target_link_libraries(meshqa_pch PRIVATE meshqa_cgal TBB::tbb)
   target_include_directories(meshqa_pch PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
   target_precompile_headers(meshqa_pch PRIVATE src/pch_host.h)

@@ -6,7 +6,7 @@ packages=(
   g++ cmake ninja-build
   libcgal-dev libeigen3-dev libtbb-dev
   qt6-base-dev libqt6opengl6-dev   # libqt6opengl6-dev is only a Recommends of qt6-base-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev nettle-dev pkg-config   # nettle: SHA-256 for the caches
   libgtest-dev libgmock-dev
   xvfb xauth libgl1-mesa-dri
   time                                         # peak memory in scripts/bench-huge.py

@@ -65,7 +65,7 @@ meshqa_add_test_executable(test_registry
   LIBRARIES meshqa::core Qt6::Core
   LABELS host)
 add_dependencies(test_registry meshqa_plugin_laplacian meshqa_plugin_3drwpsnr meshqa_plugin_geometric
-  fixture_plugin_future fixture_plugin_cgal)
+  fixture_plugin_future fixture_plugin_cgal fixture_plugin_qt)
 
 # End to end: the CLI on the bundled sample meshes.
 add_test(NAME cli_end_to_end

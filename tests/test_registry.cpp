@@ -33,8 +33,10 @@ TEST(Registry, RefusesOtherInterfaceVersionsAndKeepsGoing) {
   registry.load_directory(MESHQA_FIXTURE_PLUGIN_DIR);
   registry.load_directory(MESHQA_PLUGIN_DIR);
   EXPECT_TRUE(mentions(registry.problems(), "fixture_plugin_future",
-                       "built for plugin interface 99, but this meshqa provides interface 2"));
+                       "built for plugin interface 99, but this meshqa provides interface 3"));
   EXPECT_TRUE(mentions(registry.problems(), "fixture_plugin_cgal", "built against CGAL 4.14"));
+  EXPECT_TRUE(mentions(registry.problems(), "fixture_plugin_qt",
+                       "built for plugin interface 2 or older (a Qt plugin), but this meshqa provides interface 3"));
   EXPECT_NE(registry.find_filter("laplacian"), nullptr);
   EXPECT_NE(registry.find_metric("3drwpsnr"), nullptr);
 }
@@ -49,10 +51,20 @@ TEST(Registry, ReportsFilesThatAreNotPlugins) {
   QFile empty(dir.filePath("libempty.so"));
   ASSERT_TRUE(empty.open(QIODevice::WriteOnly));
   empty.close();
+  // A module cut short, as by a copy that failed: its section table is missing.
+  PluginRegistry real;
+  real.load_directory(MESHQA_PLUGIN_DIR);
+  QFile module(QString::fromStdString(real.source_of("laplacian")));
+  ASSERT_TRUE(module.open(QIODevice::ReadOnly));
+  QFile cut(dir.filePath("libcut.so"));
+  ASSERT_TRUE(cut.open(QIODevice::WriteOnly));
+  cut.write(module.read(4096));
+  cut.close();
   PluginRegistry registry;
   registry.load_directory(dir.path().toStdString());
   EXPECT_TRUE(mentions(registry.problems(), "libjunk.so", "not a shared library (no ELF header)"));
   EXPECT_TRUE(mentions(registry.problems(), "libempty.so", "an empty file (0 bytes), not a plugin"));
+  EXPECT_TRUE(mentions(registry.problems(), "libcut.so", "a truncated ELF file"));
 }
 
 TEST(Registry, SameDirectoryTwiceLoadsOnceAndDuplicateIdsAreReported) {

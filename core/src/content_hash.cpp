@@ -1,28 +1,49 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "meshqa/content_hash.h"
 
-#include <QCryptographicHash>
-#include <QFile>
+#include <nettle/sha2.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <memory>
+#include <system_error>
 
 #include "meshqa/error.h"
 
 namespace meshqa {
+namespace {
+
+std::string hex_digest(sha256_ctx& context) {
+  std::uint8_t digest[SHA256_DIGEST_SIZE];
+  sha256_digest(&context, sizeof digest, digest);
+  static const char kHex[] = "0123456789abcdef";
+  std::string text;
+  text.reserve(2 * sizeof digest);
+  for (const std::uint8_t byte : digest) text += kHex[byte >> 4], text += kHex[byte & 15];
+  return text;
+}
+
+}  // namespace
 
 std::string file_sha256(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw FileError(file, "not a regular file");
-  QFile in(QString::fromStdString(file.string()));
-  if (!in.open(QIODevice::ReadOnly)) throw FileError(file, "cannot open: " + in.errorString().toStdString());
-  QCryptographicHash hash(QCryptographicHash::Sha256);
-  if (!hash.addData(&in)) throw FileError(file, "cannot read: " + in.errorString().toStdString());
-  return hash.result().toHex().toStdString();
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
+  if (!in) throw FileError(file, "cannot open: " + std::generic_category().message(errno));
+  sha256_ctx context;
+  sha256_init(&context);
+  std::uint8_t buffer[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) sha256_update(&context, got, buffer);
+  if (std::ferror(in.get())) throw FileError(file, "cannot read: " + std::generic_category().message(errno));
+  return hex_digest(context);
 }
 
 std::string text_sha256(std::string_view text) {
-  return QCryptographicHash::hash(QByteArrayView(text.data(), static_cast<qsizetype>(text.size())),
-                                  QCryptographicHash::Sha256)
-      .toHex()
-      .toStdString();
+  sha256_ctx context;
+  sha256_init(&context);
+  sha256_update(&context, text.size(), reinterpret_cast<const std::uint8_t*>(text.data()));
+  return hex_digest(context);
 }
 
 }  // namespace meshqa

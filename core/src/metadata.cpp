@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "meshqa/metadata.h"
 
-#include <QJsonArray>
-#include <QJsonObject>
-#include <QJsonValue>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "meshqa/error.h"
@@ -163,34 +162,6 @@ PluginDescription plugin_from_json(const ordered_json& j) {
   return d;
 }
 
-ordered_json from_qt(const QJsonValue& v) {
-  switch (v.type()) {
-    case QJsonValue::Bool:
-      return v.toBool();
-    case QJsonValue::Double: {
-      // Qt keeps integers that fit a double exactly; give them back as integers.
-      const double d = v.toDouble();
-      if (d == std::floor(d) && std::abs(d) < 9007199254740992.0) return static_cast<std::int64_t>(d);
-      return d;
-    }
-    case QJsonValue::String:
-      return v.toString().toStdString();
-    case QJsonValue::Array: {
-      ordered_json out = ordered_json::array();
-      for (const auto& item : v.toArray()) out.push_back(from_qt(item));
-      return out;
-    }
-    case QJsonValue::Object: {
-      ordered_json out = ordered_json::object();
-      const QJsonObject o = v.toObject();
-      for (auto it = o.begin(); it != o.end(); ++it) out[it.key().toStdString()] = from_qt(it.value());
-      return out;
-    }
-    default:
-      return nullptr;
-  }
-}
-
 std::vector<PluginDescription> plugins_from(const ordered_json& j) {
   try {
     std::vector<PluginDescription> out;
@@ -207,7 +178,10 @@ std::string module_metadata(const Providers& providers) {
   ordered_json plugins = ordered_json::array();
   for (const auto& f : providers.filters) plugins.push_back(plugin_json(f->info(), f->parameters(), nullptr));
   for (const auto& m : providers.metrics) plugins.push_back(plugin_json(m->info(), m->parameters(), &m->info()));
-  ordered_json out{{"interfaceMinor", kInterfaceMinor}, {"cgal", MESHQA_CGAL_VERSION}, {"plugins", plugins}};
+  ordered_json out{{"interfaceMajor", kInterfaceMajor},
+                   {"interfaceMinor", kInterfaceMinor},
+                   {"cgal", MESHQA_CGAL_VERSION},
+                   {"plugins", plugins}};
   return out.dump(2) + "\n";
 }
 
@@ -224,18 +198,35 @@ int write_module_metadata(const Providers& providers, const std::string& file) {
   }
 }
 
-std::vector<PluginDescription> parse_plugin_list(const std::string& json_text) {
-  ordered_json j;
+namespace {
+
+ordered_json parse_metadata_text(const std::string& json_text) {
   try {
-    j = ordered_json::parse(json_text);
+    return ordered_json::parse(json_text);
   } catch (const ordered_json::exception& e) {
     throw Error(std::string("bad plugin metadata: ") + e.what());
   }
-  return plugins_from(j);
 }
 
-std::vector<PluginDescription> parse_plugin_list(const QJsonObject& metadata) {
-  return plugins_from(from_qt(QJsonValue(metadata)));
+}  // namespace
+
+std::vector<PluginDescription> parse_plugin_list(const std::string& json_text) {
+  return plugins_from(parse_metadata_text(json_text));
+}
+
+ModuleDescription parse_module_metadata(const std::string& json_text) {
+  const ordered_json j = parse_metadata_text(json_text);
+  if (!j.is_object()) throw Error("bad plugin metadata: not a JSON object");
+  ModuleDescription module;
+  const auto major = j.find("interfaceMajor");
+  if (major != j.end() && major->is_number_integer()) {
+    const auto value = major->get<std::int64_t>();
+    if (value >= 0 && value <= std::numeric_limits<int>::max()) module.interface_major = static_cast<int>(value);
+  }
+  const auto cgal = j.find("cgal");
+  if (cgal != j.end() && cgal->is_string()) module.cgal = cgal->get<std::string>();
+  if (module.interface_major == kInterfaceMajor && module.cgal == MESHQA_CGAL_VERSION) module.plugins = plugins_from(j);
+  return module;
 }
 
 }  // namespace meshqa

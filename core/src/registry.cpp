@@ -1,19 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "meshqa/registry.h"
 
-#include <QCoreApplication>
-#include <QDir>
-#include <QFile>
-#include <QFileInfo>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QLibrary>
-#include <QPluginLoader>
-#include <QProcessEnvironment>
+#include <dlfcn.h>
+
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 
+#include "elf_section.h"
 #include "meshqa/error.h"
 #include "meshqa/mesh.h"
 #include "meshqa/metadata.h"
@@ -50,31 +47,33 @@ class ModuleHandle {
 
  private:
   void load() {
-    auto loader = std::make_unique<QPluginLoader>(QString::fromStdString(file_));
     // All symbols now: a module with an undefined symbol is refused here, with the
     // symbol's name, instead of killing the host when the symbol is first called.
-    loader->setLoadHints(QLibrary::ResolveAllSymbolsHint);
-    QObject* object = loader->instance();
-    auto* module = object ? qobject_cast<PluginModule*>(object) : nullptr;
-    if (!object)
-      error_ = "cannot be loaded: " + loader->errorString().toStdString();
-    else if (!module)
-      error_ = "does not implement " MESHQA_PLUGIN_IID;
-    else {
-      try {
-        providers_ = module->providers();
-      } catch (const std::exception& e) {
-        error_ = std::string("failed while listing its plugins: ") + e.what();
-      } catch (...) {
-        error_ = "failed while listing its plugins (an exception that is not a std::exception)";
-      }
+    // Never unloaded: its plugins may be in use anywhere.
+    void* handle = dlopen(file_.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* why = dlerror();
+      error_ = std::string("cannot be loaded: ") + (why ? why : "unknown reason");
+      return;
     }
-    loader_ = std::move(loader);  // never unloaded
+    auto entry = reinterpret_cast<MeshqaPluginEntry>(dlsym(handle, MESHQA_PLUGIN_ENTRY_NAME));
+    if (!entry) {
+      error_ = "does not define " MESHQA_PLUGIN_ENTRY_NAME "(); rebuild it with meshqa_add_plugin()";
+      return;
+    }
+    try {
+      const PluginModule* module = entry();
+      if (!module) throw Error("its module is missing");
+      providers_ = module->providers();
+    } catch (const std::exception& e) {
+      error_ = std::string("failed while listing its plugins: ") + e.what();
+    } catch (...) {
+      error_ = "failed while listing its plugins (an exception that is not a std::exception)";
+    }
   }
 
   std::mutex mutex_;
   std::string file_;
-  std::unique_ptr<QPluginLoader> loader_;
   std::optional<Providers> providers_;
   std::string error_;
 };
@@ -129,33 +128,37 @@ class LazyMetric final : public Metric {
   ParamList params_;
 };
 
-// "org.meshqa.PluginModule/1" → 1; -1 for an IID that is not meshqa's.
-int interface_major(const QString& iid) {
-  const QString prefix = "org.meshqa.PluginModule/";
-  if (!iid.startsWith(prefix)) return -1;
-  bool ok = false;
-  int major = iid.mid(prefix.size()).section('.', 0, 0).toInt(&ok);
-  return ok ? major : -1;
-}
+// Far above any module's metadata; a bound for a corrupt or hostile file.
+constexpr std::size_t kMaxMetadataBytes = std::size_t{16} << 20;
 
-// Why the file cannot be a shared library of this platform (ELF here), if it cannot.
-std::optional<std::string> not_a_shared_library(const std::string& file) {
-  QFile in(QString::fromStdString(file));
-  if (!in.open(QIODevice::ReadOnly)) return "cannot be read: " + in.errorString().toStdString();
-  if (in.size() == 0) return std::string("an empty file (0 bytes), not a plugin");
-#if defined(__linux__)
-  if (in.read(4) != QByteArray("\x7f"
-                               "ELF",
-                               4))
-    return std::string("not a shared library (no ELF header)");
-#endif
-  return std::nullopt;
+std::string environment(const char* name) {
+  const char* value = std::getenv(name);
+  return value ? value : "";
 }
 
 std::string user_plugin_dir() {
-  QString data = qEnvironmentVariable("XDG_DATA_HOME");
-  if (data.isEmpty()) data = QDir::homePath() + "/.local/share";
-  return (data + "/meshqa/plugins").toStdString();
+  std::string data = environment("XDG_DATA_HOME");
+  if (data.empty()) {
+    const std::string home = environment("HOME");
+    data = (home.empty() ? std::string("/") : home) + "/.local/share";
+  }
+  return data + "/meshqa/plugins";
+}
+
+// The folder as written, without "." or ".." steps or a trailing slash.
+std::string clean_path(const std::string& dir) {
+  std::string clean = std::filesystem::path(dir).lexically_normal().string();
+  while (clean.size() > 1 && clean.back() == '/') clean.pop_back();
+  return clean.empty() ? "." : clean;
+}
+
+// A shared library's name: "x.so" or "x.so.1.2".
+bool is_library_name(const std::string& name) {
+  const std::size_t at = name.rfind(".so");
+  if (at == std::string::npos || at == 0) return false;
+  for (std::size_t i = at + 3; i < name.size(); ++i)
+    if (!(std::isdigit(static_cast<unsigned char>(name[i])) || (name[i] == '.' && i + 1 < name.size()))) return false;
+  return true;
 }
 
 }  // namespace
@@ -165,23 +168,25 @@ PluginRegistry::~PluginRegistry() = default;
 
 std::vector<std::string> PluginRegistry::search_path(const std::vector<std::string>& beside) {
   std::vector<std::string> dirs;
-  auto add = [&dirs](const QString& dir) {
-    const std::string clean = QDir::cleanPath(dir).toStdString();
+  auto add = [&dirs](const std::string& dir) {
+    const std::string clean = clean_path(dir);
     if (std::find(dirs.begin(), dirs.end(), clean) == dirs.end()) dirs.push_back(clean);
   };
-  const QString env = qEnvironmentVariable("MESHQA_PLUGIN_PATH");
-  for (const QString& dir : env.split(':', Qt::SkipEmptyParts)) add(dir);
-  add(QString::fromStdString(user_plugin_dir()));
-  for (const std::string& dir : beside) add(QString::fromStdString(dir));
+  const std::string env = environment("MESHQA_PLUGIN_PATH");
+  for (std::size_t start = 0; start <= env.size();) {
+    const std::size_t end = std::min(env.find(':', start), env.size());
+    if (end > start) add(env.substr(start, end - start));
+    start = end + 1;
+  }
+  add(user_plugin_dir());
+  for (const std::string& dir : beside) add(dir);
   add(MESHQA_INSTALL_PLUGIN_DIR);
   return dirs;
 }
 
 std::vector<std::string> PluginRegistry::default_locations(const std::string& program_dir) {
-  QString program = QString::fromStdString(program_dir);
-  if (program.isEmpty() && QCoreApplication::instance()) program = QCoreApplication::applicationDirPath();
   std::vector<std::string> beside;
-  if (!program.isEmpty()) beside.push_back((program + "/" + MESHQA_PLUGIN_RELDIR).toStdString());
+  if (!program_dir.empty()) beside.push_back(program_dir + "/" + MESHQA_PLUGIN_RELDIR);
   return search_path(beside);
 }
 
@@ -194,11 +199,12 @@ void PluginRegistry::load_directories(const std::vector<std::string>& directorie
 }
 
 void PluginRegistry::load_directory(const std::string& directory) {
-  QDir dir(QString::fromStdString(directory));
-  if (!dir.exists()) return;
-  const auto entries = dir.entryInfoList(QDir::Files | QDir::Readable, QDir::Name);
-  for (const QFileInfo& entry : entries)
-    if (QLibrary::isLibrary(entry.fileName())) load_file(entry.absoluteFilePath().toStdString());
+  std::error_code ec;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, ec))
+    if (entry.is_regular_file(ec) && is_library_name(entry.path().filename().string())) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());  // by name: the same order on every machine
+  for (const std::filesystem::path& file : files) load_file(std::filesystem::absolute(file, ec).string());
 }
 
 bool PluginRegistry::load_file(const std::string& file) {
@@ -206,34 +212,40 @@ bool PluginRegistry::load_file(const std::string& file) {
     problems_.push_back({file, message});
     return false;
   };
-  const std::string canonical = QFileInfo(QString::fromStdString(file)).canonicalFilePath().toStdString();
+  std::error_code ec;
+  std::string canonical = std::filesystem::canonical(file, ec).string();
+  if (ec) canonical = file;
   if (std::find(module_files_.begin(), module_files_.end(), canonical) != module_files_.end())
     return true;  // the same file found twice on the path
-  // Not handed to Qt unless it is a shared library at all: Qt's loader warns on its
-  // own channel about an empty or foreign file, on every command.
-  if (auto reason = not_a_shared_library(file)) return problem(*reason);
+  if (std::filesystem::file_size(file, ec) == 0 && !ec) return problem("an empty file (0 bytes), not a plugin");
   // The metadata is read without running any of the module's code, so a module
   // built for another interface is refused before it can do harm.
-  QPluginLoader reader(QString::fromStdString(file));
-  const QJsonObject meta = reader.metaData();
-  if (meta.isEmpty()) return problem("not a Qt plugin (" + reader.errorString().toStdString() + ")");
-  const QString iid = meta.value("IID").toString();
-  const int major = interface_major(iid);
-  if (major < 0) return problem("not a meshqa plugin (interface '" + iid.toStdString() + "')");
-  const QJsonObject info = meta.value("MetaData").toObject();
-  if (major != kInterfaceMajor)
-    return problem("built for plugin interface " + std::to_string(major) + ", but this meshqa provides interface " +
-                   std::to_string(kInterfaceMajor) + "; rebuild the plugin against this meshqa");
-  const QString cgal = info.value("cgal").toString();
-  if (cgal != MESHQA_CGAL_VERSION)
-    return problem("built against CGAL " + cgal.toStdString() + ", but this meshqa uses CGAL " + MESHQA_CGAL_VERSION +
-                   " (the mesh type must be identical); rebuild the plugin");
-  std::vector<PluginDescription> plugins;
+  const detail::ElfSection section = detail::read_elf_section(file, MESHQA_PLUGIN_SECTION, kMaxMetadataBytes);
+  if (!section.problem.empty()) return problem(section.problem);
+  if (!section.found) {
+    // Qt 6 keeps a plugin's metadata in a note, Qt 5 in a section of its own.
+    if (detail::read_elf_section(file, ".note.qt.metadata", kMaxMetadataBytes).found ||
+        detail::read_elf_section(file, ".qtmetadata", kMaxMetadataBytes).found)
+      return problem("built for plugin interface 2 or older (a Qt plugin), but this meshqa provides interface " +
+                     std::to_string(kInterfaceMajor) + "; rebuild the plugin against this meshqa");
+    return problem("not a meshqa plugin (no " MESHQA_PLUGIN_SECTION " section)");
+  }
+  ModuleDescription module_description;
   try {
-    plugins = parse_plugin_list(info);
+    // The section ends with the NUL the module's source adds.
+    module_description = parse_module_metadata(section.contents.substr(0, section.contents.find('\0')));
   } catch (const Error& e) {
     return problem(std::string(e.what()) + "; rebuild the plugin with meshqa_add_plugin()");
   }
+  const int major = module_description.interface_major;
+  if (major < 0) return problem("not a meshqa plugin (its metadata names no interface version)");
+  if (major != kInterfaceMajor)
+    return problem("built for plugin interface " + std::to_string(major) + ", but this meshqa provides interface " +
+                   std::to_string(kInterfaceMajor) + "; rebuild the plugin against this meshqa");
+  if (module_description.cgal != MESHQA_CGAL_VERSION)
+    return problem("built against CGAL " + module_description.cgal + ", but this meshqa uses CGAL " +
+                   MESHQA_CGAL_VERSION + " (the mesh type must be identical); rebuild the plugin");
+  const std::vector<PluginDescription>& plugins = module_description.plugins;
   auto module = std::make_shared<ModuleHandle>(file);
   std::size_t provided = 0;
   for (const PluginDescription& d : plugins) {

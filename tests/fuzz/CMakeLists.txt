@@ -67,10 +67,9 @@ meshqa_use_pch(fuzz_spec_object)
 meshqa_add_fuzz_target(fuzz_spec OBJECT fuzz_spec_object SEEDS "${fuzz_seeds}/spec" DEPENDS meshqa_plugins)
 
 add_library(fuzz_metadata_object OBJECT fuzz_metadata.cpp)
-target_link_libraries(fuzz_metadata_object PRIVATE meshqa::core Qt6::Core)
+target_link_libraries(fuzz_metadata_object PRIVATE meshqa::core)
 meshqa_set_warnings(fuzz_metadata_object)
-meshqa_add_fuzz_target(fuzz_metadata OBJECT fuzz_metadata_object SEEDS "${fuzz_seeds}/metadata"
-  LIBRARIES Qt6::Core)
+meshqa_add_fuzz_target(fuzz_metadata OBJECT fuzz_metadata_object SEEDS "${fuzz_seeds}/metadata")
 
 # The viewer's session reader needs QtCore only, so it is fuzzed without the viewer.
 add_library(fuzz_session_object OBJECT fuzz_session.cpp "${PROJECT_SOURCE_DIR}/viewer/src/document/session_read.cpp")

@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A plugin module's metadata, which the registry reads before any of the module's
-// code is loaded: as text, and as the JSON object Qt's plugin loader hands over.
-#include <QByteArray>
-#include <QJsonDocument>
-#include <QJsonObject>
+// code is loaded: the plugin list alone, and the whole module's description.
 #include <cstdint>
 #include <string>
 
@@ -18,11 +15,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       meshqa::fuzz::require(!plugin.info.id.empty(), "a plugin without an id was accepted");
   } catch (const meshqa::Error&) {
   }
-  const QJsonDocument document = QJsonDocument::fromJson(QByteArray(text.data(), static_cast<int>(text.size())));
-  if (!document.isObject()) return 0;
   try {
-    (void)meshqa::parse_plugin_list(QJsonObject{{"MetaData", document.object()}});
-    (void)meshqa::parse_plugin_list(document.object());
+    const meshqa::ModuleDescription module = meshqa::parse_module_metadata(text);
+    meshqa::fuzz::require(module.plugins.empty() || module.interface_major == meshqa::kInterfaceMajor,
+                          "plugins read from metadata of another interface");
+    for (const meshqa::PluginDescription& plugin : module.plugins)
+      meshqa::fuzz::require(!plugin.info.id.empty(), "a plugin without an id was accepted");
   } catch (const meshqa::Error&) {
   }
   return 0;

@@ -158,7 +158,7 @@ class ViewerGui : public QObject {
     // crashes inside Qt: the whole window needs a display.
     if (!test::have_gl()) QSKIP("the viewer window needs OpenGL: run under xvfb-run -a");
     registry_ = std::make_unique<PluginRegistry>();
-    registry_->load_default_locations();
+    registry_->load_default_locations(QCoreApplication::applicationDirPath().toStdString());
     QVERIFY(registry_->find_filter("laplacian"));
     QVERIFY(registry_->find_metric("3drwpsnr"));
     QVERIFY(registry_->find_metric("hausdorff"));

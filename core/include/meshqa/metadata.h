@@ -13,11 +13,9 @@
 #include "meshqa/parameters.h"
 #include "meshqa/plugin.h"
 
-class QJsonObject;
-
 namespace meshqa {
 
-// JSON text: {"interfaceMinor", "cgal", "plugins": [{"kind", "id", ..., "parameters": [...]}]}.
+// JSON text: {"interfaceMajor", "interfaceMinor", "cgal", "plugins": [{"kind", "id", ..., "parameters": [...]}]}.
 MESHQA_CORE_EXPORT std::string module_metadata(const Providers& providers);
 
 // For the program the build runs: writes module_metadata() to `file`; returns the
@@ -35,6 +33,16 @@ struct PluginDescription {
 // The "plugins" list of module_metadata() text. \throw Error naming what is wrong.
 MESHQA_CORE_EXPORT std::vector<PluginDescription> parse_plugin_list(const std::string& json_text);
 // The same from the metadata as Qt's plugin loader returns it (no detour through text).
-MESHQA_CORE_EXPORT std::vector<PluginDescription> parse_plugin_list(const QJsonObject& metadata);
+// A module's metadata: the versions it was built for, and its plugins.
+struct ModuleDescription {
+  int interface_major = -1;  // -1: the metadata names none
+  std::string cgal;
+  // Read only when both versions are this meshqa's: a module built for others may
+  // describe its plugins otherwise.
+  std::vector<PluginDescription> plugins;
+};
+
+// Throws Error where the text is not a module's metadata.
+MESHQA_CORE_EXPORT ModuleDescription parse_module_metadata(const std::string& json_text);
 
 }  // namespace meshqa

@@ -21,9 +21,9 @@ namespace meshqa {
 class Progress;
 
 // Interface version. A change that breaks existing plugins bumps the major number
-// (and the IID in plugin_module.h); additions bump the minor number.
-constexpr int kInterfaceMajor = 2;
-constexpr int kInterfaceMinor = 2;  // 1: PluginInfo::memory; 2: Requirement::DistortedMayBePoints
+// (and the entry function's name in plugin_module.h); additions bump the minor number.
+constexpr int kInterfaceMajor = 3;  // 3: modules without Qt (plugin_module.h)
+constexpr int kInterfaceMinor = 0;
 
 // What a plugin needs of its input; checked by the host before running, so that it
 // can explain a refusal instead of failing half-way.

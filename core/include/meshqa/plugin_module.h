@@ -1,17 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Qt glue for plugin modules. meshqa_add_plugin() (CMake) generates the module's
-// QObject from this header, so plugin code never sees Qt: it only defines
-// meshqa::plugin_providers() (see sdk.h). The module's metadata, written at build
-// time from the same declarations, holds the interface and CGAL versions, and every
-// plugin's id, roles and parameters; the host reads it without loading the module.
+// How the host finds a plugin module's parts, with no framework between them.
+// meshqa_add_plugin() (CMake) generates both from this header, so plugin code only
+// defines meshqa::plugin_providers() (see sdk.h):
+//  - the module's metadata (interface and CGAL versions, every plugin's id, roles and
+//    parameters), JSON written at build time from the same declarations, in an ELF
+//    section of its own, which the host reads without loading the module;
+//  - one C function, named after the interface's major version, that hands the
+//    loaded module's PluginModule to the host.
 #pragma once
-
-#include <QtPlugin>
 
 #include "meshqa/plugin.h"
 
-// Only the major version is in the IID: modules of the same major version and
-// any minor version are accepted.
-#define MESHQA_PLUGIN_IID "org.meshqa.PluginModule/2"
+#define MESHQA_PLUGIN_SECTION ".meshqa_plugin"
+// A module of another major version has no function of this name: it cannot be
+// called by mistake even where its metadata was not checked.
+#define MESHQA_PLUGIN_ENTRY meshqa_plugin_module_v3
+#define MESHQA_PLUGIN_ENTRY_NAME "meshqa_plugin_module_v3"
 
-Q_DECLARE_INTERFACE(meshqa::PluginModule, MESHQA_PLUGIN_IID)
+extern "C" {
+using MeshqaPluginEntry = const meshqa::PluginModule* (*)();
+}

@@ -30,7 +30,7 @@ class MESHQA_CORE_EXPORT PluginRegistry {
   // ($XDG_DATA_HOME/meshqa/plugins, by default ~/.local/share/meshqa/plugins), the
   // plugin directory beside the running program (build tree and install tree have
   // the same layout) and that of the install prefix. `program_dir` is the folder of
-  // the running program (empty: the QCoreApplication's, when there is one).
+  // the running program (empty: none is searched beside it).
   static std::vector<std::string> default_locations(const std::string& program_dir = {});
   void load_default_locations(const std::string& program_dir = {});
   // The same order with other folders in the place of the one beside the program

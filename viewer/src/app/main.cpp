@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   }
   MeshView::set_samples(choose_samples(*options, renderer));
   meshqa::PluginRegistry registry;
-  registry.load_default_locations();
+  registry.load_default_locations(QCoreApplication::applicationDirPath().toStdString());
   if (!options->maps_file.isEmpty()) {
     try {
       registry.add(user_maps_metric(options->maps_file), options->maps_file.toStdString());
