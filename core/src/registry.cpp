@@ -140,7 +140,7 @@ std::string user_plugin_dir() {
   std::string data = environment("XDG_DATA_HOME");
   if (data.empty()) {
     const std::string home = environment("HOME");
-    data = (home.empty() ? std::string("/") : home) + "/.local/share";
+    data = home + "/.local/share";  // no HOME: /.local/share
   }
   return data + "/meshqa/plugins";
 }
@@ -201,8 +201,11 @@ void PluginRegistry::load_directories(const std::vector<std::string>& directorie
 void PluginRegistry::load_directory(const std::string& directory) {
   std::error_code ec;
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(directory, ec))
-    if (entry.is_regular_file(ec) && is_library_name(entry.path().filename().string())) files.push_back(entry.path());
+  // A folder that cannot be listed (absent, or gone half-way) gives what was listed.
+  for (std::filesystem::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_error;
+    if (it->is_regular_file(type_error) && is_library_name(it->path().filename().string())) files.push_back(it->path());
+  }
   std::sort(files.begin(), files.end());  // by name: the same order on every machine
   for (const std::filesystem::path& file : files) load_file(std::filesystem::absolute(file, ec).string());
 }

@@ -1,5 +1,5 @@
 # Fuzz targets for every mesh reader, the sweep spec parser, the viewer's session
-# file and the plugin metadata. The ordinary build links each with a driver that
+# file, the plugin metadata and the ELF section reader that finds it. The ordinary build links each with a driver that
 # runs it once on its seed corpus and on every input that once broke it
 # (regressions/TARGET); with MESHQA_FUZZ they link libFuzzer and ctest also fuzzes
 # each for MESHQA_FUZZ_SECONDS. Longer runs: docs/input.md.
@@ -70,6 +70,13 @@ add_library(fuzz_metadata_object OBJECT fuzz_metadata.cpp)
 target_link_libraries(fuzz_metadata_object PRIVATE meshqa::core)
 meshqa_set_warnings(fuzz_metadata_object)
 meshqa_add_fuzz_target(fuzz_metadata OBJECT fuzz_metadata_object SEEDS "${fuzz_seeds}/metadata")
+
+# The section reader is internal to the core library: compiled in here.
+add_library(fuzz_elf_section_object OBJECT fuzz_elf_section.cpp "${PROJECT_SOURCE_DIR}/core/src/elf_section.cpp")
+target_include_directories(fuzz_elf_section_object PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+target_link_libraries(fuzz_elf_section_object PRIVATE meshqa::core)
+meshqa_set_warnings(fuzz_elf_section_object)
+meshqa_add_fuzz_target(fuzz_elf_section OBJECT fuzz_elf_section_object SEEDS "${fuzz_seeds}/elf")
 
 # The viewer's session reader needs QtCore only, so it is fuzzed without the viewer.
 add_library(fuzz_session_object OBJECT fuzz_session.cpp "${PROJECT_SOURCE_DIR}/viewer/src/document/session_read.cpp")
