@@ -171,4 +171,5 @@ add_subdirectory(fuzz)
 # tree (scripts/build-sanitized.sh --checks), for time.
 add_custom_target(meshqa_host_checks DEPENDS meshqa meshqa_plugins test_core test_sweep test_plugins
   test_degenerate test_registry fuzz_read_off fuzz_read_ply fuzz_read_obj fuzz_read_stl fuzz_spec fuzz_metadata
+  fuzz_elf_section
   fuzz_session)
