@@ -132,9 +132,12 @@ bool needs_registry(const std::string& verb) {
 }  // namespace
 
 std::filesystem::path program_file() {
-  std::error_code ec;
-  std::filesystem::path file = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw Error("cannot find this program's own file (/proc/self/exe): " + ec.message());
+  static const std::filesystem::path file = [] {
+    std::error_code ec;
+    std::filesystem::path found = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) throw Error("cannot find this program's own file (/proc/self/exe): " + ec.message());
+    return found;
+  }();
   return file;
 }
 

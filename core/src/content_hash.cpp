@@ -4,6 +4,7 @@
 #include <nettle/sha2.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <system_error>

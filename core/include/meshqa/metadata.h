@@ -32,7 +32,6 @@ struct PluginDescription {
 
 // The "plugins" list of module_metadata() text. \throw Error naming what is wrong.
 MESHQA_CORE_EXPORT std::vector<PluginDescription> parse_plugin_list(const std::string& json_text);
-// The same from the metadata as Qt's plugin loader returns it (no detour through text).
 // A module's metadata: the versions it was built for, and its plugins.
 struct ModuleDescription {
   int interface_major = -1;  // -1: the metadata names none

@@ -15,8 +15,22 @@
 // A module of another major version has no function of this name: it cannot be
 // called by mistake even where its metadata was not checked.
 #define MESHQA_PLUGIN_ENTRY meshqa_plugin_module_v3
-#define MESHQA_PLUGIN_ENTRY_NAME "meshqa_plugin_module_v3"
+#define MESHQA_PLUGIN_STRINGIFY_(name) #name
+#define MESHQA_PLUGIN_STRINGIFY(name) MESHQA_PLUGIN_STRINGIFY_(name)
+#define MESHQA_PLUGIN_ENTRY_NAME MESHQA_PLUGIN_STRINGIFY(MESHQA_PLUGIN_ENTRY)
 
 extern "C" {
 using MeshqaPluginEntry = const meshqa::PluginModule* (*)();
 }
+
+// Puts the JSON file's bytes, NUL-terminated, in the module's metadata section (the
+// path is a string literal, without quotes or backslashes).
+#define MESHQA_EMBED_PLUGIN_METADATA(json_file) \
+  asm(".pushsection " MESHQA_PLUGIN_SECTION ",\"a\"\n.incbin \"" json_file "\"\n.byte 0\n.popsection\n")
+
+// Defines the entry function, handing out one ModuleType (a meshqa::PluginModule).
+#define MESHQA_DEFINE_PLUGIN_ENTRY(ModuleType)                                                          \
+  extern "C" __attribute__((visibility("default"))) const meshqa::PluginModule* MESHQA_PLUGIN_ENTRY() { \
+    static const ModuleType module;                                                                     \
+    return &module;                                                                                     \
+  }
